@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the Debian packages railnoise needs. Idempotent: installs only what is missing.
+# This is the only place where system packages are named.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  libeigen3-dev          # dense/sparse linear algebra
+  libopenblas-dev liblapacke-dev  # banded factorisations (LAPACK dpbtrf/zgbtrf)
+  libfftw3-dev           # FFT
+  libtomlplusplus-dev    # case files
+  libcli11-dev           # command line
+  libfmt-dev             # formatting
+  nlohmann-json3-dev     # summary.json
+  libgtest-dev libgmock-dev  # tests
+  libbenchmark-dev       # benchmarks
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,57 @@
+// railnoise — wheel/rail noise prediction.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace railnoise {
+
+// One problem with user input: where it is (file, line, column, dotted key),
+// what was given (value) and which rule it breaks.
+struct Diagnostic {
+  std::string file;   // path of the case file ("" for --set overrides or the built-in case)
+  int line = 0;       // 1-based, 0 when unknown
+  int column = 0;     // 1-based, 0 when unknown
+  std::string key;    // dotted key, e.g. "track.pad.stiffness"
+  std::string value;  // the value as the user wrote it
+  std::string rule;   // the rule it breaks, in words, with the fix where one is known
+
+  // "case.toml:12:3: track.pad.stiffness = "-5 MN/m": must be > 0"
+  std::string format() const;
+};
+
+// Anything a user can cause: bad case files, bad CSV inputs, bad options.
+// Carries every problem found, so `railnoise check` can list them all.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(std::vector<Diagnostic> diagnostics);
+  explicit InputError(Diagnostic diagnostic);
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::vector<Diagnostic> diagnostics_;
+};
+
+// A numerical condition that makes a result untrustworthy (unstable step, solver failure).
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Internal invariant violated: a bug in railnoise, never a user error.
+class InternalError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+[[noreturn]] void throw_internal_error(const char* condition, const char* file, int line,
+                                       const std::string& message);
+
+}  // namespace railnoise
+
+#define RAILNOISE_ASSERT(condition, message)                                      \
+  do {                                                                            \
+    if (!(condition)) ::railnoise::throw_internal_error(#condition, __FILE__, __LINE__, (message)); \
+  } while (false)
