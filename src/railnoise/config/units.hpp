@@ -37,9 +37,24 @@ inline constexpr Dimension kRotationalStiffness{2, 4, -4};  // N m/rad
 inline constexpr Dimension kHertzConstant{2, -1, -4};       // N/m^1.5
 inline constexpr Dimension kMassPerLength{2, -2, 0};        // kg/m
 inline constexpr Dimension kAngle{0, 0, 0};                 // rad (dimensionless; "deg" accepted)
+inline constexpr Dimension kVolume{0, 6, 0};                // m^3
+inline constexpr Dimension kWavenumber{0, -2, 0};           // rad/m (= 1/m)
+inline constexpr Dimension kDampingPerLength{2, -2, -2};    // N s/m^2 (continuous foundation)
+inline constexpr Dimension kRotationalDamping{2, 4, -2};    // N m s/rad
+inline constexpr Dimension kPower{2, 4, -6};                // W
 
 // The SI unit of a dimension written the way a user would ("N/m", "N s/m", "kg/m^3").
+// Dimensions without a table entry are written from their exponents, e.g. "kg/m^0.5 s^2".
 std::string si_unit_name(Dimension d);
+
+// Human name of a dimension for messages: "stiffness", "damping coefficient", "speed", ...
+// kDimensionless (= kAngle) is "dimensionless number (ratio or angle)". A dimension without a
+// table entry is named from its SI unit, e.g. "quantity in kg/s^3".
+std::string dimension_name(Dimension d);
+
+// A typical value with a unit of that dimension as a user would write it, for messages:
+// kStiffness -> "1300 MN/m", kDamping -> "45 kN s/m". Unnamed dimensions: "1 <SI unit>".
+std::string dimension_example(Dimension d);
 
 struct ParsedQuantity {
   double si_value = 0.0;  // value converted to SI

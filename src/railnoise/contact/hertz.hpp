@@ -27,6 +27,7 @@ struct HertzConstants {
   double eccentricity_squared = 0;  // e^2 = 1 - (b/a)^2  (a along x when B > A; see .cpp)
   double K = 0.0, E = 0.0;          // complete elliptic integrals of the first/second kind, parameter e^2
   bool semi_axis_a_along_rolling = true;
+  double K_minus_E_over_e2 = 0.0;   // (K - E)/e^2, computed without cancellation (pi/4 at e = 0)
 };
 
 // Exact constants: solves B/A = [E(e)/(1-e^2) - K(e)] / [K(e) - E(e)] for e (Johnson eq. 4.39).
