@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The case: every input of a railnoise run, typed and in SI units. Defaults are the member
+// initialisers; each struct's visit() is the single list of its fields (see schema.hpp).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "railnoise/config/schema.hpp"
+
+namespace railnoise::config {
+
+struct RunOptions {
+  double speed_m_per_s = 100.0 / 3.6;
+  double start_position_m = -1.2;   // x of the first wheel at t = 0 (joint / track centre at x = 0)
+  double travel_distance_m = 2.4;   // distance the vehicle rolls during the run
+  double max_frequency_Hz = 10e3;   // highest frequency the run must resolve
+  std::optional<double> time_step_s;          // auto: from max_frequency (and stability)
+  std::optional<double> track_extension_m;    // auto: from the track decay rate
+  std::string scheme = "newmark";             // newmark | central_difference
+  void visit(FieldVisitor& v);
+};
+
+struct RailOptions {
+  std::string section = "54E1";  // 54E1 | 60E1 | custom
+  std::optional<double> youngs_modulus_Pa, poisson_ratio, density_kg_per_m3, area_m2,
+      second_moment_m4, shear_coefficient, loss_factor, head_width_m, foot_width_m, height_m;
+  void visit(FieldVisitor& v);
+};
+
+struct SupportOptions {
+  double pad_stiffness_N_per_m = 1300e6;
+  double pad_damping_N_s_per_m = 45000;
+  double sleeper_mass_kg = 150;  // per rail seat
+  double ballast_stiffness_N_per_m = 45e6;
+  double ballast_damping_N_s_per_m = 32000;
+  void visit(FieldVisitor& v);
+};
+
+// Different properties for chosen sleepers (e.g. timber sleepers at a joint).
+struct SupportOverride {
+  std::vector<int> sleepers;  // sleeper indices k, at x = sleeper_offset + k * sleeper_spacing
+  std::optional<double> pad_stiffness_N_per_m, pad_damping_N_s_per_m, sleeper_mass_kg,
+      ballast_stiffness_N_per_m, ballast_damping_N_s_per_m;
+  void visit(FieldVisitor& v);
+};
+
+struct FishplateOptions {
+  bool enabled = true;
+  double length_m = 0.6;
+  double area_m2 = 4.0e-3;            // both plates together
+  double second_moment_m4 = 3.3e-6;   // both plates together, vertical bending
+  double youngs_modulus_Pa = 210e9;
+  double poisson_ratio = 0.3;
+  double density_kg_per_m3 = 7800;
+  double shear_coefficient = 0.833;   // rectangular plates
+  std::vector<double> bolt_offsets_m = {-0.24, -0.08, 0.08, 0.24};  // from the joint centre
+  double bolt_stiffness_N_per_m = 1e9;  // vertical stiffness of one bolted connection
+  void visit(FieldVisitor& v);
+};
+
+struct JointOptions {
+  bool enabled = false;
+  double position_m = 0.0;
+  double gap_m = 6e-3;
+  double step_height_m = 0.0;   // running surface of the rail after the gap higher (+) or lower (-)
+  double dip_depth_m = 0.0;     // cosine dip centred on the joint
+  double dip_length_m = 0.5;
+  std::string profile_csv;      // measured running-surface profile (x, z), relative to position
+  FishplateOptions fishplate;
+  void visit(FieldVisitor& v);
+};
+
+struct TrackOptions {
+  RailOptions rail;
+  double sleeper_spacing_m = 0.6;
+  double sleeper_offset_m = 0.3;  // x of sleeper k = 0
+  std::optional<double> element_length_m;  // auto: from max_frequency
+  double elements_per_wavelength = 8;
+  std::string mass_matrix = "auto";  // auto | consistent | lumped
+  SupportOptions support;
+  std::vector<SupportOverride> support_overrides;
+  JointOptions joint;
+  std::string roughness_csv;  // rail running-surface profile (x, z) over the track
+  void visit(FieldVisitor& v);
+};
+
+struct FlatOptions {
+  int wheel = 1;                      // 1-based wheel index
+  std::string shape = "rounded";      // new | rounded
+  std::optional<double> length_m;     // give length or depth
+  std::optional<double> depth_m;
+  double angle_rad = 0.0;             // position on the wheel (see vehicle.flat_reference_x)
+  void visit(FieldVisitor& v);
+};
+
+struct VehicleOptions {
+  std::string model = "wheel";  // wheel | car
+  double wheel_radius_m = 0.46;
+  double wheel_mass_kg = 600;   // unsprung mass per rail (one wheel)
+  double sprung_mass_kg = 8000;  // model = wheel: sprung mass carried by this wheel
+  double primary_stiffness_N_per_m = 1.15e6;  // per wheel (axle box)
+  double primary_damping_N_s_per_m = 2500;
+  // model = car (one rail carries half of the car; values are for the whole car or bogie):
+  double carbody_mass_kg = 32000;
+  double carbody_pitch_inertia_kg_m2 = 1.6e6;
+  double bogie_mass_kg = 3500;
+  double bogie_pitch_inertia_kg_m2 = 2.5e3;
+  double bogie_centre_distance_m = 12.6;
+  double bogie_wheelbase_m = 2.5;
+  double secondary_stiffness_N_per_m = 195e3;  // per bogie side
+  double secondary_damping_N_s_per_m = 20e3;
+  double flat_reference_x_m = 0.0;  // wheel centre x at which angle 0 of each wheel is at the bottom
+  std::vector<FlatOptions> flats;
+  std::string wheel_roughness_csv;  // (s, z) around the circumference, applied to every wheel
+  void visit(FieldVisitor& v);
+};
+
+struct ContactOptions {
+  std::optional<double> hertz_constant;   // auto: exact elliptic Hertz from the radii
+  double rail_crown_radius_m = 0.30;
+  std::optional<double> wheel_transverse_radius_m;  // auto: conical tread (infinite)
+  double wheel_youngs_modulus_Pa = 210e9;
+  double wheel_poisson_ratio = 0.3;
+  void visit(FieldVisitor& v);
+};
+
+struct ProbeOptions {
+  std::string name;
+  std::string type = "rail";  // rail | sleeper | wheel | fishplate
+  double x_m = 0.0;           // rail / fishplate probes
+  int sleeper = 0;            // sleeper probes: index k
+  int wheel = 1;              // wheel probes: 1-based
+  void visit(FieldVisitor& v);
+};
+
+struct OutputOptions {
+  std::string directory;  // default results/<case name>
+  int sample_every = 1;   // write every n-th time step to time_history.csv
+  std::vector<ProbeOptions> probes;
+  void visit(FieldVisitor& v);
+};
+
+struct FrfOptions {
+  double f_min_Hz = 10;
+  double f_max_Hz = 5000;
+  double f_step_Hz = 10;
+  std::vector<double> points_m;  // auto (empty): above the sleeper after the joint/centre, and mid-span
+  void visit(FieldVisitor& v);
+};
+
+// Where each dotted key came from, for error messages after reading.
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+  std::string text;  // the value as written
+};
+
+struct Case {
+  std::string name = "case";
+  std::string description;
+  RunOptions run;
+  TrackOptions track;
+  VehicleOptions vehicle;
+  ContactOptions contact;
+  OutputOptions output;
+  FrfOptions frf;
+  std::string source_file;  // the case file ("" for the built-in case)
+  std::map<std::string, SourceLocation> sources;  // dotted key -> where it was set
+  void visit(FieldVisitor& v);
+
+  // Location of a dotted key for a message (file + line if the user set it).
+  SourceLocation locate(const std::string& dotted_key) const;
+};
+
+}  // namespace railnoise::config

@@ -1,0 +1,642 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "railnoise/config/case_io.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace railnoise::config {
+
+namespace {
+
+std::string node_text(const toml::node& n) {
+  if (auto s = n.as_string()) return fmt::format("\"{}\"", s->get());
+  std::ostringstream os;
+  n.visit([&os](const auto& x) { os << toml::toml_formatter{x}; });
+  return os.str();
+}
+
+std::string join_key(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string last_segment(const std::string& dotted) {
+  auto p = dotted.rfind('.');
+  return p == std::string::npos ? dotted : dotted.substr(p + 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reader: walks the schema and takes values from the TOML tree.
+class Reader final : public FieldVisitor {
+ public:
+  Reader(const toml::table& root, std::string file, std::map<std::string, SourceLocation>& sources,
+         std::vector<Diagnostic>& problems)
+      : file_(std::move(file)), sources_(sources), problems_(problems) {
+    frames_.push_back(Frame{&root, "", {}});
+  }
+
+  // All dotted keys the schema knows (filled as we go), for "did you mean".
+  std::vector<std::string> known_keys;
+
+  void quantity(const char* key, double& value, units::Dimension dim, Rule rule,
+                const char*) override {
+    const toml::node* n = take(key);
+    if (!n) return;
+    if (auto v = to_quantity(*n, key, dim, false)) {
+      if (check_rule(*n, key, *v, rule)) value = *v;
+    }
+  }
+
+  void optional_quantity(const char* key, std::optional<double>& value, units::Dimension dim,
+                         Rule rule, const char*) override {
+    const toml::node* n = take(key);
+    if (!n) return;
+    if (auto s = n->as_string(); s && s->get() == "auto") {
+      value.reset();
+      return;
+    }
+    if (auto v = to_quantity(*n, key, dim, true)) {
+      if (check_rule(*n, key, *v, rule)) value = *v;
+    }
+  }
+
+  void integer(const char* key, int& value, Rule rule, const char*) override {
+    const toml::node* n = take(key);
+    if (!n) return;
+    auto i = n->as_integer();
+    if (!i) {
+      report(*n, key, "must be an integer");
+      return;
+    }
+    const double x = static_cast<double>(i->get());
+    if (!rule.check(x)) {
+      report(*n, key, rule.describe());
+      return;
+    }
+    value = static_cast<int>(i->get());
+  }
+
+  void boolean(const char* key, bool& value, const char*) override {
+    const toml::node* n = take(key);
+    if (!n) return;
+    if (auto b = n->as_boolean())
+      value = b->get();
+    else
+      report(*n, key, "must be true or false");
+  }
+
+  void text(const char* key, std::string& value, const std::vector<std::string>& choices,
+            const char*) override {
+    const toml::node* n = take(key);
+    if (!n) return;
+    auto s = n->as_string();
+    if (!s) {
+      report(*n, key, "must be a string (in quotes)");
+      return;
+    }
+    if (!choices.empty() && std::find(choices.begin(), choices.end(), s->get()) == choices.end()) {
+      std::string list;
+      for (auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+      std::string hint;
+      if (auto m = closest_match(s->get(), choices); !m.empty())
+        hint = fmt::format(" (did you mean \"{}\"?)", m);
+      report(*n, key, fmt::format("must be one of: {}{}", list, hint));
+      return;
+    }
+    value = s->get();
+  }
+
+  void quantity_list(const char* key, std::vector<double>& values, units::Dimension dim, Rule rule,
+                     const char*) override {
+    const toml::node* n = take(key);
+    if (!n) return;
+    auto arr = n->as_array();
+    if (!arr) {
+      report(*n, key, "must be a list, e.g. [\"-0.24 m\", \"0.24 m\"]");
+      return;
+    }
+    std::vector<double> out;
+    bool ok = true;
+    for (const auto& item : *arr) {
+      auto v = to_quantity(item, key, dim, false);
+      if (!v || !check_rule(item, key, *v, rule)) {
+        ok = false;
+        continue;
+      }
+      out.push_back(*v);
+    }
+    if (ok) values = out;
+  }
+
+  void integer_list(const char* key, std::vector<int>& values, const char*) override {
+    const toml::node* n = take(key);
+    if (!n) return;
+    auto arr = n->as_array();
+    if (!arr) {
+      report(*n, key, "must be a list of integers, e.g. [-1, 0]");
+      return;
+    }
+    std::vector<int> out;
+    for (const auto& item : *arr) {
+      auto i = item.as_integer();
+      if (!i) {
+        report(item, key, "must be a list of integers, e.g. [-1, 0]");
+        return;
+      }
+      out.push_back(static_cast<int>(i->get()));
+    }
+    values = out;
+  }
+
+  bool begin_table(const char* key, const char*) override {
+    const toml::node* n = take(key);
+    if (n && !n->as_table()) {
+      report(*n, key, "must be a table ([section] or { ... })");
+      frames_.push_back(Frame{nullptr, join_key(frames_.back().path, key), {}});
+      return true;
+    }
+    frames_.push_back(Frame{n ? n->as_table() : nullptr, join_key(frames_.back().path, key), {}});
+    return true;
+  }
+
+  void end_table() override { pop_frame(); }
+
+  std::size_t begin_array(const char* key, std::size_t current_size, const char*) override {
+    const toml::node* n = take(key);
+    array_stack_.push_back(ArrayFrame{nullptr, join_key(frames_.back().path, key)});
+    if (!n) return current_size == 0 ? 0 : current_size;
+    auto arr = n->as_array();
+    if (!arr || !arr->is_array_of_tables()) {
+      if (!(arr && arr->empty())) {
+        report(*n, key, fmt::format("must be an array of tables ([[{}]])",
+                                    join_key(frames_.back().path, key)));
+      }
+      return 0;
+    }
+    array_stack_.back().array = arr;
+    return arr->size();
+  }
+
+  void begin_item(std::size_t index) override {
+    const auto& af = array_stack_.back();
+    const toml::table* t = af.array ? (*af.array)[index].as_table() : nullptr;
+    frames_.push_back(Frame{t, fmt::format("{}[{}]", af.path, index), {}});
+  }
+  void end_item() override { pop_frame(); }
+  void end_array() override { array_stack_.pop_back(); }
+
+  void finish() { check_unknown(frames_.front()); }
+
+ private:
+  struct Frame {
+    const toml::table* table;
+    std::string path;
+    std::set<std::string> known;
+  };
+  struct ArrayFrame {
+    const toml::array* array;
+    std::string path;
+  };
+
+  const toml::node* take(const char* key) {
+    Frame& f = frames_.back();
+    f.known.insert(key);
+    std::string dotted = join_key(f.path, key);
+    known_keys.push_back(strip_indices(dotted));
+    if (!f.table) return nullptr;
+    const toml::node* n = f.table->get(key);
+    if (n) {
+      const auto& src = n->source();
+      sources_[dotted] = SourceLocation{location_file(*n), static_cast<int>(src.begin.line),
+                                        static_cast<int>(src.begin.column), node_text(*n)};
+    }
+    return n;
+  }
+
+  static std::string strip_indices(const std::string& s) {
+    std::string out;
+    bool skip = false;
+    for (char c : s) {
+      if (c == '[') skip = true;
+      if (!skip) out += c;
+      if (c == ']') skip = false;
+    }
+    return out;
+  }
+
+  std::string location_file(const toml::node& n) const {
+    const auto& p = n.source().path;
+    if (p && !p->empty()) return *p;
+    return file_;
+  }
+
+  std::optional<double> to_quantity(const toml::node& n, const char* key, units::Dimension dim,
+                                    bool allow_auto) {
+    if (auto i = n.as_integer()) return static_cast<double>(i->get());
+    if (auto d = n.as_floating_point()) {
+      if (!std::isfinite(d->get())) {
+        report(n, key, "must be a finite number");
+        return std::nullopt;
+      }
+      return d->get();
+    }
+    if (auto s = n.as_string()) {
+      std::string err;
+      if (auto v = units::parse_as(s->get(), dim, &err)) return v;
+      report(n, key, err + (allow_auto ? " (or \"auto\")" : ""));
+      return std::nullopt;
+    }
+    report(n, key,
+           fmt::format("must be a number in SI ({}) or a string with a unit",
+                       units::si_unit_name(dim)));
+    return std::nullopt;
+  }
+
+  bool check_rule(const toml::node& n, const char* key, double v, const Rule& rule) {
+    if (rule.check(v)) return true;
+    report(n, key, rule.describe());
+    return false;
+  }
+
+  void report(const toml::node& n, const char* key, const std::string& rule) {
+    const auto& src = n.source();
+    problems_.push_back(Diagnostic{location_file(n), static_cast<int>(src.begin.line),
+                                   static_cast<int>(src.begin.column),
+                                   join_key(frames_.back().path, key), node_text(n), rule});
+  }
+
+  void pop_frame() {
+    check_unknown(frames_.back());
+    frames_.pop_back();
+  }
+
+  void check_unknown(const Frame& f) {
+    if (!f.table) return;
+    for (auto&& [k, node] : *f.table) {
+      const std::string key(k.str());
+      if (f.known.count(key)) continue;
+      const std::string dotted = join_key(f.path, key);
+      std::vector<std::string> local(f.known.begin(), f.known.end());
+      std::string hint;
+      if (auto m = closest_match(key, local); !m.empty()) {
+        hint = fmt::format(" (did you mean \"{}\"?)", join_key(f.path, m));
+      } else {
+        for (const auto& full : known_keys) {
+          if (last_segment(full) == key) {
+            hint = fmt::format(" (did you mean \"{}\"?)", full);
+            break;
+          }
+        }
+      }
+      const auto& src = k.source();
+      problems_.push_back(Diagnostic{location_file(node), static_cast<int>(src.begin.line),
+                                     static_cast<int>(src.begin.column), dotted, "",
+                                     "unknown key" + hint});
+    }
+  }
+
+  std::string file_;
+  std::map<std::string, SourceLocation>& sources_;
+  std::vector<Diagnostic>& problems_;
+  std::vector<Frame> frames_;
+  std::vector<ArrayFrame> array_stack_;
+};
+
+// Applies "a.b[0].c=value" onto the TOML tree.
+void apply_override(toml::table& root, const std::string& text, std::vector<Diagnostic>& problems) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    problems.push_back(Diagnostic{"--set", 0, 0, "", text, "expected key=value, e.g. run.speed=\"120 km/h\""});
+    return;
+  }
+  std::string key = text.substr(0, eq);
+  std::string value = text.substr(eq + 1);
+  auto trim = [](std::string s) {
+    s.erase(0, s.find_first_not_of(" \t"));
+    s.erase(s.find_last_not_of(" \t") + 1);
+    return s;
+  };
+  key = trim(key);
+  value = trim(value);
+
+  // Value: a TOML literal if it parses as one (number, bool, array, quoted string), else a string.
+  toml::table parsed;
+  bool literal = false;
+  try {
+    parsed = toml::parse("v = " + value, std::string_view("--set"));
+    literal = parsed.contains("v");
+  } catch (const toml::parse_error&) {
+    literal = false;
+  }
+
+  // Walk the dotted path, with optional [index] for arrays of tables.
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string seg; std::getline(ss, seg, '.');) parts.push_back(seg);
+  toml::table* t = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    std::string seg = parts[i];
+    std::optional<std::size_t> index;
+    if (auto lb = seg.find('['); lb != std::string::npos && seg.back() == ']') {
+      index = std::stoul(seg.substr(lb + 1, seg.size() - lb - 2));
+      seg = seg.substr(0, lb);
+    }
+    if (!t->contains(seg)) {
+      if (index) t->insert(seg, toml::array{});
+      else t->insert(seg, toml::table{});
+    }
+    toml::node* next = t->get(seg);
+    if (index) {
+      auto* arr = next->as_array();
+      if (!arr) {
+        problems.push_back(Diagnostic{"--set", 0, 0, key, value, fmt::format("{} is not an array of tables", seg)});
+        return;
+      }
+      while (arr->size() <= *index) arr->push_back(toml::table{});
+      next = arr->get(*index);
+    }
+    if (!next->as_table()) {
+      problems.push_back(Diagnostic{"--set", 0, 0, key, value, fmt::format("{} is not a table", seg)});
+      return;
+    }
+    t = next->as_table();
+  }
+  if (literal) {
+    t->insert_or_assign(parts.back(), *parsed.get("v"));
+  } else {
+    t->insert_or_assign(parts.back(), value);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writer: the resolved case as TOML, values in SI with the unit as a comment.
+struct TomlTree {
+  std::vector<std::string> lines;  // "key = value  # unit"
+  std::vector<std::pair<std::string, TomlTree>> tables;
+  std::vector<std::pair<std::string, std::vector<TomlTree>>> arrays;
+};
+
+std::string number(double x) { return fmt::format("{:.12g}", x); }
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+class Writer final : public FieldVisitor {
+ public:
+  explicit Writer(TomlTree& root) { stack_.push_back(&root); }
+  void quantity(const char* key, double& value, units::Dimension dim, Rule, const char*) override {
+    add(key, number(value), units::si_unit_name(dim));
+  }
+  void optional_quantity(const char* key, std::optional<double>& value, units::Dimension dim, Rule,
+                         const char*) override {
+    if (value) add(key, number(*value), units::si_unit_name(dim));
+    else add(key, "\"auto\"", "");
+  }
+  void integer(const char* key, int& value, Rule, const char*) override {
+    add(key, std::to_string(value), "");
+  }
+  void boolean(const char* key, bool& value, const char*) override {
+    add(key, value ? "true" : "false", "");
+  }
+  void text(const char* key, std::string& value, const std::vector<std::string>&, const char*) override {
+    add(key, quoted(value), "");
+  }
+  void quantity_list(const char* key, std::vector<double>& values, units::Dimension dim, Rule,
+                     const char*) override {
+    std::string s = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + number(values[i]);
+    add(key, s + "]", units::si_unit_name(dim));
+  }
+  void integer_list(const char* key, std::vector<int>& values, const char*) override {
+    std::string s = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + std::to_string(values[i]);
+    add(key, s + "]", "");
+  }
+  bool begin_table(const char* key, const char*) override {
+    stack_.back()->tables.emplace_back(key, TomlTree{});
+    stack_.push_back(&stack_.back()->tables.back().second);
+    return true;
+  }
+  void end_table() override { stack_.pop_back(); }
+  std::size_t begin_array(const char* key, std::size_t n, const char*) override {
+    stack_.back()->arrays.emplace_back(key, std::vector<TomlTree>(n));
+    arrays_.push_back(&stack_.back()->arrays.back().second);
+    return n;
+  }
+  void begin_item(std::size_t i) override { stack_.push_back(&(*arrays_.back())[i]); }
+  void end_item() override { stack_.pop_back(); }
+  void end_array() override { arrays_.pop_back(); }
+
+ private:
+  void add(const char* key, const std::string& value, const std::string& unit) {
+    std::string line = fmt::format("{} = {}", key, value);
+    if (!unit.empty() && unit != "1") line += fmt::format("  # {}", unit);
+    stack_.back()->lines.push_back(line);
+  }
+  std::vector<TomlTree*> stack_;
+  std::vector<std::vector<TomlTree>*> arrays_;
+};
+
+void print_tree(const TomlTree& t, const std::string& path, bool is_array_item, std::string& out) {
+  if (!path.empty()) out += is_array_item ? fmt::format("\n[[{}]]\n", path) : fmt::format("\n[{}]\n", path);
+  for (const auto& l : t.lines) out += l + "\n";
+  for (const auto& [k, sub] : t.tables) print_tree(sub, join_key(path, k), false, out);
+  for (const auto& [k, items] : t.arrays)
+    for (const auto& item : items) print_tree(item, join_key(path, k), true, out);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reference documentation of every key.
+class DocWriter final : public FieldVisitor {
+ public:
+  std::string out;
+  void quantity(const char* key, double& value, units::Dimension dim, Rule rule, const char* doc) override {
+    row(key, units::si_unit_name(dim), number(value), doc, rule);
+  }
+  void optional_quantity(const char* key, std::optional<double>& value, units::Dimension dim, Rule rule,
+                         const char* doc) override {
+    row(key, units::si_unit_name(dim), value ? number(*value) : "auto", doc, rule);
+  }
+  void integer(const char* key, int& value, Rule rule, const char* doc) override {
+    row(key, "integer", std::to_string(value), doc, rule);
+  }
+  void boolean(const char* key, bool& value, const char* doc) override {
+    row(key, "true/false", value ? "true" : "false", doc, Rule{});
+  }
+  void text(const char* key, std::string& value, const std::vector<std::string>& choices,
+            const char* doc) override {
+    std::string d = doc;
+    if (!choices.empty()) {
+      std::string list;
+      for (auto& c : choices) list += (list.empty() ? "" : ", ") + fmt::format("`{}`", c);
+      d += fmt::format(" One of {}.", list);
+    }
+    row(key, "string", value.empty() ? "\"\"" : quoted(value), d.c_str(), Rule{});
+  }
+  void quantity_list(const char* key, std::vector<double>& values, units::Dimension dim, Rule rule,
+                     const char* doc) override {
+    std::string s = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + number(values[i]);
+    row(key, "list of " + units::si_unit_name(dim), values.empty() ? "auto" : s + "]", doc, rule);
+  }
+  void integer_list(const char* key, std::vector<int>& values, const char* doc) override {
+    row(key, "list of integers", values.empty() ? "[]" : "…", doc, Rule{});
+  }
+  bool begin_table(const char* key, const char* doc) override {
+    path_.push_back(key);
+    pending_heading_ = true;
+    heading_doc_ = doc;
+    is_array_.push_back(false);
+    return true;
+  }
+  void end_table() override {
+    path_.pop_back();
+    is_array_.pop_back();
+    pending_heading_ = true;
+    heading_doc_.clear();
+  }
+  std::size_t begin_array(const char* key, std::size_t, const char* doc) override {
+    path_.push_back(key);
+    is_array_.push_back(true);
+    pending_heading_ = true;
+    heading_doc_ = doc;
+    array_item_.emplace();  // one representative item with defaults
+    return 1;
+  }
+  void begin_item(std::size_t) override {}
+  void end_item() override {}
+  void end_array() override {
+    path_.pop_back();
+    is_array_.pop_back();
+    pending_heading_ = true;
+    heading_doc_.clear();
+  }
+
+ private:
+  void heading() {
+    if (!pending_heading_) return;
+    pending_heading_ = false;
+    std::string p;
+    for (auto& s : path_) p = join_key(p, s);
+    const bool arr = !is_array_.empty() && is_array_.back();
+    out += fmt::format("\n## {}\n\n", p.empty() ? "top level" : (arr ? "[[" + p + "]]" : "[" + p + "]"));
+    if (!heading_doc_.empty()) out += heading_doc_ + ".\n\n";
+    out += "| key | unit | default | meaning |\n|---|---|---|---|\n";
+  }
+  void row(const char* key, const std::string& unit, const std::string& def, const char* doc,
+           const Rule& rule) {
+    heading();
+    std::string meaning = doc;
+    if (std::isfinite(rule.lo) || std::isfinite(rule.hi)) meaning += "; " + rule.describe();
+    out += fmt::format("| `{}` | {} | {} | {} |\n", key, unit, def, meaning);
+  }
+  std::vector<std::string> path_;
+  std::vector<bool> is_array_;
+  bool pending_heading_ = true;
+  std::string heading_doc_;
+  std::optional<int> array_item_;
+};
+
+}  // namespace
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  return best_d <= limit ? best : std::string();
+}
+
+ReadResult try_read_case_text(const std::string& toml_text, const std::string& file,
+                              const std::vector<std::string>& overrides) {
+  ReadResult r;
+  r.c.source_file = file;
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, std::string_view(file));
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    r.problems.push_back(Diagnostic{file, static_cast<int>(src.begin.line),
+                                    static_cast<int>(src.begin.column), "", "",
+                                    fmt::format("not valid TOML: {}", e.description())});
+    return r;
+  }
+  for (const auto& o : overrides) apply_override(root, o, r.problems);
+  Reader reader(root, file, r.c.sources, r.problems);
+  r.c.visit(reader);
+  reader.finish();
+  return r;
+}
+
+Case read_case_text(const std::string& toml_text, const std::string& file,
+                    const std::vector<std::string>& overrides) {
+  auto r = try_read_case_text(toml_text, file, overrides);
+  if (!r.problems.empty()) throw InputError(r.problems);
+  return r.c;
+}
+
+Case read_case_file(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError(Diagnostic{path, 0, 0, "", "", "cannot open the case file"});
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return read_case_text(ss.str(), path, overrides);
+}
+
+std::string write_resolved_case(Case c) {
+  TomlTree root;
+  Writer w(root);
+  c.visit(w);
+  std::string out =
+      "# railnoise resolved case: every value used by the run, in SI units (unit in the comment).\n";
+  print_tree(root, "", false, out);
+  return out;
+}
+
+std::string case_format_reference() {
+  Case c;
+  DocWriter d;
+  c.visit(d);
+  return "# Case file format\n\n"
+         "Case files are TOML. Numbers are SI; strings with units are accepted everywhere a "
+         "quantity is expected (`\"100 km/h\"`, `\"1300 MN/m\"`, `\"45000 N s/m\"`, `\"6 mm\"`, "
+         "`\"8000 kg\"`, `\"10 kHz\"`). `--set a.b.c=value` overrides any key with the same "
+         "parsing and validation (arrays of tables by index: `--set vehicle.flats[0].length=\"30 mm\"`). "
+         "Unknown keys are errors. `\"auto\"` lets the engine choose; the choice is written to "
+         "`case.resolved.toml`.\n\n"
+         "This page is generated from the schema (`railnoise case-format`); a test keeps it current.\n" +
+         d.out;
+}
+
+}  // namespace railnoise::config

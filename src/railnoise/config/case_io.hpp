@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Reading case files (TOML), --set overrides, the resolved-case echo and the format reference.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "railnoise/config/case.hpp"
+#include "railnoise/core/error.hpp"
+
+namespace railnoise::config {
+
+// Reads a case from TOML text. `file` names it in messages. `overrides` are "a.b.c=value"
+// strings applied on top (same parsing and validation as the file). Every problem is collected;
+// if there are any, InputError carries all of them.
+Case read_case_text(const std::string& toml_text, const std::string& file,
+                    const std::vector<std::string>& overrides = {});
+Case read_case_file(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same, but returns the problems instead of throwing (for `railnoise check`).
+struct ReadResult {
+  Case c;
+  std::vector<Diagnostic> problems;
+};
+ReadResult try_read_case_text(const std::string& toml_text, const std::string& file,
+                              const std::vector<std::string>& overrides = {});
+
+// Every value of the case in SI, with units as comments: case.resolved.toml.
+std::string write_resolved_case(Case c);
+
+// Markdown reference of every key (docs/case-format.md is this text).
+std::string case_format_reference();
+
+// Closest candidate to `word` within a small edit distance, or "".
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace railnoise::config

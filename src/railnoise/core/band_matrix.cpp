@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "railnoise/core/band_matrix.hpp"
+
+#include <cblas.h>
+#include <fmt/format.h>
+#include <lapacke.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "railnoise/core/error.hpp"
+
+namespace railnoise {
+
+SymmetricBandMatrix::SymmetricBandMatrix(int n, int half_bandwidth)
+    : n_(n), kd_(half_bandwidth), ab_(static_cast<std::size_t>(half_bandwidth + 1) * n, 0.0) {
+  RAILNOISE_ASSERT(n > 0 && half_bandwidth >= 0, "band matrix shape");
+}
+
+void SymmetricBandMatrix::add(int i, int j, double value) {
+  if (i < j) std::swap(i, j);
+  RAILNOISE_ASSERT(i - j <= kd_ && j >= 0 && i < n_,
+                   fmt::format("entry ({}, {}) outside the band {} of size {}", i, j, kd_, n_));
+  ab_[static_cast<std::size_t>(j) * (kd_ + 1) + (i - j)] += value;
+}
+
+double SymmetricBandMatrix::operator()(int i, int j) const {
+  if (i < j) std::swap(i, j);
+  if (i - j > kd_) return 0.0;
+  return ab_[static_cast<std::size_t>(j) * (kd_ + 1) + (i - j)];
+}
+
+void SymmetricBandMatrix::multiply(const double* x, double* y, double alpha, double beta) const {
+  cblas_dsbmv(CblasColMajor, CblasLower, n_, kd_, alpha, ab_.data(), kd_ + 1, x, 1, beta, y, 1);
+}
+
+SymmetricBandMatrix SymmetricBandMatrix::combination(double a, const SymmetricBandMatrix& A,
+                                                     double b, const SymmetricBandMatrix& B) {
+  RAILNOISE_ASSERT(A.n_ == B.n_ && A.kd_ == B.kd_, "band matrices of different shape");
+  SymmetricBandMatrix R(A.n_, A.kd_);
+  for (std::size_t k = 0; k < R.ab_.size(); ++k) R.ab_[k] = a * A.ab_[k] + b * B.ab_[k];
+  return R;
+}
+
+void SymmetricBandMatrix::add_scaled(double s, const SymmetricBandMatrix& other) {
+  RAILNOISE_ASSERT(n_ == other.n_ && kd_ == other.kd_, "band matrices of different shape");
+  for (std::size_t k = 0; k < ab_.size(); ++k) ab_[k] += s * other.ab_[k];
+}
+
+bool SymmetricBandMatrix::is_diagonal() const {
+  for (int j = 0; j < n_; ++j)
+    for (int d = 1; d <= kd_; ++d)
+      if (ab_[static_cast<std::size_t>(j) * (kd_ + 1) + d] != 0.0) return false;
+  return true;
+}
+
+std::vector<double> SymmetricBandMatrix::diagonal() const {
+  std::vector<double> d(n_);
+  for (int j = 0; j < n_; ++j) d[j] = ab_[static_cast<std::size_t>(j) * (kd_ + 1)];
+  return d;
+}
+
+BandCholesky::BandCholesky(const SymmetricBandMatrix& A)
+    : n_(A.size()), kd_(A.half_bandwidth()), factor_(A.storage()) {
+  const int info = LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', n_, kd_, factor_.data(), kd_ + 1);
+  if (info != 0)
+    throw NumericalError(fmt::format(
+        "the track system matrix is not positive definite (LAPACK dpbtrf info = {}); check that "
+        "every part of the track is supported",
+        info));
+}
+
+void BandCholesky::solve_in_place(double* b) const {
+  // Two triangular band solves (dpbtrs without its argument checks in the time loop).
+  cblas_dtbsv(CblasColMajor, CblasLower, CblasNoTrans, CblasNonUnit, n_, kd_, factor_.data(),
+              kd_ + 1, b, 1);
+  cblas_dtbsv(CblasColMajor, CblasLower, CblasTrans, CblasNonUnit, n_, kd_, factor_.data(),
+              kd_ + 1, b, 1);
+}
+
+ComplexBandSolver::ComplexBandSolver(const SymmetricBandMatrix& K, const SymmetricBandMatrix& C,
+                                     const SymmetricBandMatrix& M, double omega,
+                                     const SymmetricBandMatrix* K_imaginary)
+    : n_(K.size()), kd_(K.half_bandwidth()) {
+  const int ldab = 3 * kd_ + 1;
+  ab_.assign(static_cast<std::size_t>(ldab) * n_, 0.0);
+  ipiv_.assign(n_, 0);
+  for (int j = 0; j < n_; ++j) {
+    for (int i = std::max(0, j - kd_); i <= std::min(n_ - 1, j + kd_); ++i) {
+      const double hysteretic = K_imaginary ? (*K_imaginary)(i, j) : 0.0;
+      const std::complex<double> a(K(i, j) - omega * omega * M(i, j), omega * C(i, j) + hysteretic);
+      // LAPACK general band storage: AB(kl + ku + 1 + i - j, j) (1-based) = A(i, j)
+      ab_[static_cast<std::size_t>(j) * ldab + (2 * kd_ + i - j)] = a;
+    }
+  }
+  const int info = LAPACKE_zgbtrf(LAPACK_COL_MAJOR, n_, n_, kd_, kd_,
+                                  reinterpret_cast<lapack_complex_double*>(ab_.data()), ldab,
+                                  ipiv_.data());
+  if (info != 0)
+    throw NumericalError(fmt::format("harmonic track matrix singular at {:.1f} Hz (zgbtrf info = {})",
+                                     omega / (2 * M_PI), info));
+}
+
+void ComplexBandSolver::solve_in_place(std::complex<double>* b) const {
+  const int ldab = 3 * kd_ + 1;
+  LAPACKE_zgbtrs(LAPACK_COL_MAJOR, 'N', n_, kd_, kd_, 1,
+                 reinterpret_cast<const lapack_complex_double*>(ab_.data()), ldab, ipiv_.data(),
+                 reinterpret_cast<lapack_complex_double*>(b), n_);
+}
+
+}  // namespace railnoise

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Symmetric band matrices in LAPACK lower band storage, with products (BLAS dsbmv) and a
+// Cholesky factorisation (LAPACK dpbtrf / dpbtrs) for the FE track. The FE degrees of freedom
+// are numbered along the track, so the half-bandwidth is a small constant.
+#pragma once
+
+#include <complex>
+#include <vector>
+
+namespace railnoise {
+
+class SymmetricBandMatrix {
+ public:
+  SymmetricBandMatrix() = default;
+  SymmetricBandMatrix(int n, int half_bandwidth);
+
+  int size() const { return n_; }
+  int half_bandwidth() const { return kd_; }
+
+  // A(i, j) += value (and A(j, i)); |i - j| must not exceed the half-bandwidth.
+  void add(int i, int j, double value);
+  double operator()(int i, int j) const;
+
+  // y = alpha A x + beta y
+  void multiply(const double* x, double* y, double alpha = 1.0, double beta = 0.0) const;
+
+  // this = a A + b B (same shape)
+  static SymmetricBandMatrix combination(double a, const SymmetricBandMatrix& A, double b,
+                                         const SymmetricBandMatrix& B);
+  void add_scaled(double s, const SymmetricBandMatrix& other);
+
+  bool is_diagonal() const;
+  std::vector<double> diagonal() const;
+
+  const std::vector<double>& storage() const { return ab_; }  // (kd+1) x n, column-major
+
+ private:
+  int n_ = 0, kd_ = 0;
+  std::vector<double> ab_;  // AB(kd+1, n): AB(i - j, j) = A(i, j), j <= i <= j + kd
+};
+
+// Cholesky factor of a symmetric positive definite band matrix, factored once, solved many times.
+class BandCholesky {
+ public:
+  BandCholesky() = default;
+  // Throws NumericalError if the matrix is not positive definite.
+  explicit BandCholesky(const SymmetricBandMatrix& A);
+  void solve_in_place(double* b) const;  // b <- A^{-1} b
+  int size() const { return n_; }
+
+ private:
+  int n_ = 0, kd_ = 0;
+  std::vector<double> factor_;
+};
+
+// General complex band matrix (kl = ku = kd) for harmonic analyses: (K + i w C - w^2 M) u = f.
+class ComplexBandSolver {
+ public:
+  // A = K + i K_imaginary + i omega C - omega^2 M (all of the same half-bandwidth);
+  // K_imaginary carries hysteretic (loss-factor) damping.
+  ComplexBandSolver(const SymmetricBandMatrix& K, const SymmetricBandMatrix& C,
+                    const SymmetricBandMatrix& M, double omega,
+                    const SymmetricBandMatrix* K_imaginary = nullptr);
+  void solve_in_place(std::complex<double>* b) const;
+
+ private:
+  int n_ = 0, kd_ = 0;
+  std::vector<std::complex<double>> ab_;  // (2kl+ku+1) x n band LU storage
+  std::vector<int> ipiv_;
+};
+
+}  // namespace railnoise

@@ -1,0 +1,275 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "railnoise/track/fe_track.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "railnoise/core/error.hpp"
+
+namespace railnoise::track {
+
+namespace {
+
+constexpr double kTol = 1e-9;
+
+// Sorted unique points of [a, b] including the mandatory ones, subdivided so that no interval
+// exceeds h.
+std::vector<double> subdivide(double a, double b, std::vector<double> mandatory, double h) {
+  mandatory.push_back(a);
+  mandatory.push_back(b);
+  std::vector<double> pts;
+  for (double x : mandatory)
+    if (x >= a - kTol && x <= b + kTol) pts.push_back(std::clamp(x, a, b));
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end(), [](double p, double q) { return std::abs(p - q) < kTol; }),
+            pts.end());
+  std::vector<double> out;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double len = pts[i + 1] - pts[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(len / h - 1e-9)));
+    for (int k = 0; k < n; ++k) out.push_back(pts[i] + len * k / n);
+  }
+  out.push_back(pts.back());
+  return out;
+}
+
+BeamElementProperties rail_beam(const RailSection& s) {
+  return BeamElementProperties{s.bending_stiffness(), s.shear_stiffness(), s.mass_per_length(),
+                               s.density_kg_per_m3 * s.second_moment_m4};
+}
+
+}  // namespace
+
+FeTrack::FeTrack(TrackLayout layout) : layout_(std::move(layout)) {
+  RAILNOISE_ASSERT(!layout_.rail_pieces.empty(), "track without rail");
+  build_mesh();
+  assemble();
+}
+
+void FeTrack::build_mesh() {
+  const double h = layout_.max_element_length_m;
+  std::vector<double> fish_points;
+  if (layout_.fishplate) {
+    fish_points = layout_.fishplate->bolt_x_m;
+    fish_points.push_back(layout_.fishplate->x_begin_m);
+    fish_points.push_back(layout_.fishplate->x_end_m);
+  }
+
+  // Rail nodes, piece by piece.
+  for (std::size_t p = 0; p < layout_.rail_pieces.size(); ++p) {
+    const auto [a, b] = layout_.rail_pieces[p];
+    std::vector<double> mandatory = fish_points;
+    for (const auto& s : layout_.supports) mandatory.push_back(s.x_m);
+    const auto xs = subdivide(a, b, mandatory, h);
+    const int first = static_cast<int>(rail_node_x_.size());
+    for (double x : xs) {
+      rail_node_x_.push_back(x);
+      rail_node_piece_.push_back(static_cast<int>(p));
+    }
+    for (int i = first; i + 1 < static_cast<int>(rail_node_x_.size()); ++i)
+      rail_elements_.push_back(Element{i, i + 1, rail_node_x_[i], rail_node_x_[i + 1],
+                                       TimoshenkoElement(rail_beam(layout_.rail),
+                                                         rail_node_x_[i + 1] - rail_node_x_[i])});
+  }
+  if (layout_.fishplate) {
+    const auto& f = *layout_.fishplate;
+    fish_node_x_ = subdivide(f.x_begin_m, f.x_end_m, f.bolt_x_m, h);
+    for (int i = 0; i + 1 < static_cast<int>(fish_node_x_.size()); ++i)
+      fish_elements_.push_back(Element{i, i + 1, fish_node_x_[i], fish_node_x_[i + 1],
+                                       TimoshenkoElement(f.beam, fish_node_x_[i + 1] - fish_node_x_[i])});
+  }
+
+  // Number the degrees of freedom along x so that the matrices are banded.
+  struct Owner {
+    double x;
+    int kind;  // 0 rail node, 1 sleeper, 2 fishplate node
+    int id;
+  };
+  std::vector<Owner> owners;
+  for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) owners.push_back({rail_node_x_[i], 0, i});
+  for (int i = 0; i < static_cast<int>(layout_.supports.size()); ++i)
+    owners.push_back({layout_.supports[i].x_m, 1, i});
+  for (int i = 0; i < static_cast<int>(fish_node_x_.size()); ++i) owners.push_back({fish_node_x_[i], 2, i});
+  std::stable_sort(owners.begin(), owners.end(), [](const Owner& p, const Owner& q) {
+    return p.x < q.x - kTol || (std::abs(p.x - q.x) <= kTol && p.kind < q.kind);
+  });
+  rail_w_dof_.assign(rail_node_x_.size(), -1);
+  rail_t_dof_.assign(rail_node_x_.size(), -1);
+  fish_w_dof_.assign(fish_node_x_.size(), -1);
+  fish_t_dof_.assign(fish_node_x_.size(), -1);
+  sleeper_dofs_.assign(layout_.supports.size(), -1);
+  int next = 0;
+  for (const auto& o : owners) {
+    if (o.kind == 0) {
+      rail_w_dof_[o.id] = next++;
+      rail_t_dof_[o.id] = next++;
+    } else if (o.kind == 1) {
+      sleeper_dofs_[o.id] = next++;
+    } else {
+      fish_w_dof_[o.id] = next++;
+      fish_t_dof_[o.id] = next++;
+    }
+  }
+  n_dof_ = next;
+}
+
+void FeTrack::assemble() {
+  // Rail node at x on the rail piece containing it.
+  auto rail_node_at = [&](double x, const char* what) {
+    for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i)
+      if (std::abs(rail_node_x_[i] - x) < kTol) return i;
+    throw InputError(Diagnostic{"", 0, 0, "", fmt::format("{:.4f} m", x),
+                                fmt::format("{} is not on a rail (it lies in a joint gap or beyond "
+                                            "the track ends)", what)});
+  };
+  auto fish_node_at = [&](double x) {
+    for (int i = 0; i < static_cast<int>(fish_node_x_.size()); ++i)
+      if (std::abs(fish_node_x_[i] - x) < kTol) return i;
+    RAILNOISE_ASSERT(false, "bolt without fishplate node");
+    return -1;
+  };
+
+  std::vector<int> support_node(layout_.supports.size());
+  for (std::size_t s = 0; s < layout_.supports.size(); ++s)
+    support_node[s] = rail_node_at(layout_.supports[s].x_m,
+                                   fmt::format("sleeper {}", layout_.supports[s].sleeper_index).c_str());
+  std::vector<std::pair<int, int>> bolts;  // (rail node, fishplate node)
+  if (layout_.fishplate)
+    for (double xb : layout_.fishplate->bolt_x_m) bolts.emplace_back(rail_node_at(xb, "a fishplate bolt"), fish_node_at(xb));
+
+  // Half-bandwidth from every coupling.
+  kd_ = 0;
+  auto widen = [&](std::initializer_list<int> ds) {
+    const auto [lo, hi] = std::minmax(ds);
+    kd_ = std::max(kd_, hi - lo);
+  };
+  for (const auto& e : rail_elements_)
+    widen({rail_w_dof_[e.node1], rail_t_dof_[e.node1], rail_w_dof_[e.node2], rail_t_dof_[e.node2]});
+  for (const auto& e : fish_elements_)
+    widen({fish_w_dof_[e.node1], fish_t_dof_[e.node1], fish_w_dof_[e.node2], fish_t_dof_[e.node2]});
+  for (std::size_t s = 0; s < support_node.size(); ++s) widen({rail_w_dof_[support_node[s]], sleeper_dofs_[s]});
+  for (auto [r, f] : bolts) widen({rail_w_dof_[r], fish_w_dof_[f]});
+
+  K_ = SymmetricBandMatrix(n_dof_, kd_);
+  K_rail_ = SymmetricBandMatrix(n_dof_, kd_);
+  M_ = SymmetricBandMatrix(n_dof_, kd_);
+  C_ = SymmetricBandMatrix(n_dof_, kd_);
+  f_gravity_.assign(n_dof_, 0.0);
+  const double g = layout_.gravity_m_per_s2;
+
+  auto add_beam = [&](const Element& e, const std::vector<int>& wd, const std::vector<int>& td,
+                      double rhoA, bool rail) {
+    const std::array<int, 4> d = {wd[e.node1], td[e.node1], wd[e.node2], td[e.node2]};
+    const Eigen::Matrix4d k = e.beam.stiffness();
+    const Eigen::Matrix4d m = layout_.lumped_mass ? e.beam.lumped_mass() : e.beam.consistent_mass();
+    const Eigen::Vector4d q = e.beam.uniform_load() * rhoA * g;
+    for (int i = 0; i < 4; ++i) {
+      f_gravity_[d[i]] += q(i);
+      for (int j = 0; j <= i; ++j) {
+        K_.add(d[i], d[j], k(i, j));
+        if (rail) K_rail_.add(d[i], d[j], k(i, j));
+        if (m(i, j) != 0.0) M_.add(d[i], d[j], m(i, j));
+      }
+    }
+  };
+  // SymmetricBandMatrix stores each symmetric pair once: add_beam visits the lower triangle only.
+  for (const auto& e : rail_elements_) add_beam(e, rail_w_dof_, rail_t_dof_, layout_.rail.mass_per_length(), true);
+  if (layout_.fishplate)
+    for (const auto& e : fish_elements_)
+      add_beam(e, fish_w_dof_, fish_t_dof_, layout_.fishplate->beam.rhoA, false);
+
+  auto spring = [&](SymmetricBandMatrix& A, int i, int j, double k) {
+    A.add(i, i, k);
+    A.add(j, j, k);
+    A.add(i, j, -k);
+  };
+  for (std::size_t s = 0; s < layout_.supports.size(); ++s) {
+    const auto& sp = layout_.supports[s];
+    const int r = rail_w_dof_[support_node[s]], sl = sleeper_dofs_[s];
+    spring(K_, r, sl, sp.pad_stiffness_N_per_m);
+    spring(C_, r, sl, sp.pad_damping_N_s_per_m);
+    K_.add(sl, sl, sp.ballast_stiffness_N_per_m);
+    C_.add(sl, sl, sp.ballast_damping_N_s_per_m);
+    M_.add(sl, sl, sp.sleeper_mass_kg);
+    f_gravity_[sl] += sp.sleeper_mass_kg * g;
+  }
+  for (auto [r, f] : bolts) spring(K_, rail_w_dof_[r], fish_w_dof_[f], layout_.fishplate->bolt_stiffness_N_per_m);
+}
+
+bool FeTrack::on_rail(double x) const {
+  for (const auto& [a, b] : layout_.rail_pieces)
+    if (x >= a - kTol && x <= b + kTol) return true;
+  return false;
+}
+
+RailPoint FeTrack::rail_point(double x) const {
+  // Elements are stored piece by piece in increasing x; find the one containing x.
+  auto it = std::lower_bound(rail_elements_.begin(), rail_elements_.end(), x,
+                             [](const Element& e, double xv) { return e.x2 < xv - kTol; });
+  if (it == rail_elements_.end() || x < it->x1 - kTol)
+    throw InputError(Diagnostic{"", 0, 0, "", fmt::format("x = {:.4f} m", x),
+                                fmt::format("not on a rail: the rail runs over {} (a point in a joint "
+                                            "gap or beyond the track ends has no rail)",
+                                            [&] {
+                                              std::string s;
+                                              for (auto [a, b] : layout_.rail_pieces)
+                                                s += fmt::format("{}[{:.4f}, {:.4f}] m", s.empty() ? "" : ", ", a, b);
+                                              return s;
+                                            }())});
+  RailPoint p;
+  p.element = static_cast<int>(it - rail_elements_.begin());
+  p.local_m = std::clamp(x - it->x1, 0.0, it->beam.length());
+  p.dofs = {rail_w_dof_[it->node1], rail_t_dof_[it->node1], rail_w_dof_[it->node2], rail_t_dof_[it->node2]};
+  p.shape = it->beam.deflection_shape(p.local_m);
+  p.local_compliance = it->beam.clamped_point_compliance(p.local_m);
+  return p;
+}
+
+RailPoint FeTrack::fishplate_point(double x) const {
+  for (std::size_t k = 0; k < fish_elements_.size(); ++k) {
+    const auto& e = fish_elements_[k];
+    if (x >= e.x1 - kTol && x <= e.x2 + kTol) {
+      RailPoint p;
+      p.element = static_cast<int>(k);
+      p.local_m = std::clamp(x - e.x1, 0.0, e.beam.length());
+      p.dofs = {fish_w_dof_[e.node1], fish_t_dof_[e.node1], fish_w_dof_[e.node2], fish_t_dof_[e.node2]};
+      p.shape = e.beam.deflection_shape(p.local_m);
+      p.local_compliance = e.beam.clamped_point_compliance(p.local_m);
+      return p;
+    }
+  }
+  throw InputError(Diagnostic{"", 0, 0, "", fmt::format("x = {:.4f} m", x), "not on the fishplate"});
+}
+
+int FeTrack::support_of_sleeper(int sleeper_index) const {
+  for (std::size_t s = 0; s < layout_.supports.size(); ++s)
+    if (layout_.supports[s].sleeper_index == sleeper_index) return static_cast<int>(s);
+  return -1;
+}
+
+double FeTrack::max_element_length() const {
+  double h = 0;
+  for (const auto& e : rail_elements_) h = std::max(h, e.beam.length());
+  return h;
+}
+double FeTrack::min_element_length() const {
+  double h = 1e300;
+  for (const auto& e : rail_elements_) h = std::min(h, e.beam.length());
+  return h;
+}
+
+double FeTrack::kinetic_energy(const Eigen::VectorXd& v) const {
+  Eigen::VectorXd Mv(n_dof_);
+  M_.multiply(v.data(), Mv.data());
+  return 0.5 * v.dot(Mv);
+}
+
+double FeTrack::strain_energy(const Eigen::VectorXd& u) const {
+  Eigen::VectorXd Ku(n_dof_);
+  K_.multiply(u.data(), Ku.data());
+  return 0.5 * u.dot(Ku);
+}
+
+}  // namespace railnoise::track

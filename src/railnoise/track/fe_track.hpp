@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Finite element track: Timoshenko rail elements on discrete supports
+// (pad spring+dashpot -> sleeper mass -> ballast spring+dashpot -> ground), rail joints with a
+// gap and fishplates bolted to both rail ends. Vertical motion; displacement positive downward.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "railnoise/core/band_matrix.hpp"
+#include "railnoise/track/rail_section.hpp"
+#include "railnoise/track/timoshenko_element.hpp"
+
+namespace railnoise::track {
+
+struct Support {
+  int sleeper_index = 0;  // k in x = offset + k spacing
+  double x_m = 0;
+  double pad_stiffness_N_per_m = 0, pad_damping_N_s_per_m = 0;
+  double sleeper_mass_kg = 0;
+  double ballast_stiffness_N_per_m = 0, ballast_damping_N_s_per_m = 0;
+};
+
+struct Fishplate {
+  double x_begin_m = 0, x_end_m = 0;
+  BeamElementProperties beam;
+  std::vector<double> bolt_x_m;
+  double bolt_stiffness_N_per_m = 0;
+};
+
+// Plain description of the track to assemble.
+struct TrackLayout {
+  RailSection rail;
+  std::vector<std::pair<double, double>> rail_pieces;  // [x_begin, x_end] of each rail, sorted, disjoint
+  std::vector<Support> supports;
+  std::optional<Fishplate> fishplate;
+  double max_element_length_m = 0.1;
+  bool lumped_mass = false;
+  double gravity_m_per_s2 = 9.81;
+};
+
+// A point on the rail: element, local position and the interpolation to its nodes.
+struct RailPoint {
+  int element = -1;
+  double local_m = 0;           // position inside the element
+  std::array<int, 4> dofs{};    // global (w1, theta1, w2, theta2)
+  Eigen::Vector4d shape;        // deflection shape functions at the point
+  double local_compliance = 0;  // clamped-element deflection per unit load (m/N)
+};
+
+class FeTrack {
+ public:
+  explicit FeTrack(TrackLayout layout);
+
+  const TrackLayout& layout() const { return layout_; }
+  int dof_count() const { return n_dof_; }
+  int half_bandwidth() const { return kd_; }
+  const SymmetricBandMatrix& stiffness() const { return K_; }
+  const SymmetricBandMatrix& mass() const { return M_; }
+  const SymmetricBandMatrix& damping() const { return C_; }
+  // Stiffness of the rail elements only (for hysteretic rail damping in frf).
+  const SymmetricBandMatrix& rail_stiffness() const { return K_rail_; }
+  const std::vector<double>& gravity_load() const { return f_gravity_; }
+
+  // The rail point at x; throws InputError if x is not on a rail (in a gap or off the track).
+  RailPoint rail_point(double x_m) const;
+  bool on_rail(double x_m) const;
+  // Point on the fishplate (for probes); throws if outside it.
+  RailPoint fishplate_point(double x_m) const;
+
+  int sleeper_dof(int support) const { return sleeper_dofs_[support]; }
+  int support_of_sleeper(int sleeper_index) const;  // -1 if absent
+  const std::vector<double>& rail_node_x() const { return rail_node_x_; }
+  std::size_t element_count() const { return rail_elements_.size(); }
+  double max_element_length() const;
+  double min_element_length() const;
+  double x_min() const { return layout_.rail_pieces.front().first; }
+  double x_max() const { return layout_.rail_pieces.back().second; }
+
+  // Energy of a state (u relative to the reference configuration).
+  double kinetic_energy(const Eigen::VectorXd& v) const;
+  double strain_energy(const Eigen::VectorXd& u) const;
+
+ private:
+  struct Element {
+    int node1, node2;  // indices into rail_node_x_/rail node dofs
+    double x1, x2;
+    TimoshenkoElement beam;
+  };
+  void build_mesh();
+  void assemble();
+
+  TrackLayout layout_;
+  int n_dof_ = 0, kd_ = 0;
+  std::vector<double> rail_node_x_;
+  std::vector<int> rail_node_piece_;
+  std::vector<int> rail_w_dof_, rail_t_dof_;
+  std::vector<Element> rail_elements_;
+  std::vector<double> fish_node_x_;
+  std::vector<int> fish_w_dof_, fish_t_dof_;
+  std::vector<Element> fish_elements_;
+  std::vector<int> sleeper_dofs_;
+  SymmetricBandMatrix K_, M_, C_, K_rail_;
+  std::vector<double> f_gravity_;
+};
+
+}  // namespace railnoise::track
