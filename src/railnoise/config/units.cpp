@@ -312,7 +312,7 @@ std::optional<UnitExpression> parse_unit_expression(std::string_view u, std::str
       ++i;
       continue;
     }
-    if (is_digit(c) || c == '.') {
+    if (is_digit(c) || (c == '.' && i + 1 < n && is_digit(u[i + 1]))) {
       std::size_t j = i;
       while (j < n && (is_digit(u[j]) || u[j] == '.')) ++j;
       const std::string_view num = u.substr(i, j - i);
