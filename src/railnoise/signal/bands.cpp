@@ -72,6 +72,12 @@ int stage_for(double centre, double fs) {
   return std::max(0, k);
 }
 
+// Order of the Butterworth prototype: 3 (6th-order band-pass) for f_m ≤ rate/8. Above, the
+// bilinear frequency warping flattens the lower skirt (a 3rd-order prototype misses the class-1
+// G^3 point by up to 11 dB for the 20 kHz band at 48 kHz), so those top bands use order 4
+// (8th-order band-pass), which meets the mask up to the 20 kHz band at 48 kHz.
+int prototype_order(double centre, double rate) { return centre <= rate / 8.0 ? 3 : 4; }
+
 // Anti-alias low-pass then every second sample.
 std::vector<double> halve_rate(const Sos& anti_alias, const std::vector<double>& x) {
   const auto y = sos_filter(anti_alias, x);
@@ -159,18 +165,26 @@ FilterBank::FilterBank(BandSet bands, double fs) : bands_(std::move(bands)), fs_
     const int k = stage_for(b.centre, fs);
     const double rate = std::ldexp(fs, -k);
     stages_.push_back(k);
-    band_filters_.push_back(butterworth_bandpass(3, b.lower, b.upper, rate));
+    band_filters_.push_back(butterworth_bandpass(prototype_order(b.centre, rate), b.lower, b.upper, rate));
   }
 }
 
-std::vector<double> FilterBank::mean_squares(std::span<const double> x) const {
+std::vector<double> FilterBank::mean_squares(std::span<const double> x, double discard_seconds) const {
   require_signal(x);
+  if (!(discard_seconds >= 0 && discard_seconds * fs_ < static_cast<double>(x.size())))
+    throw_input_error("discarded start", fmt::format("{} s", discard_seconds),
+                      fmt::format("must be >= 0 s and shorter than the record ({} s)",
+                                  static_cast<double>(x.size()) / fs_));
   std::vector<double> ms(bands_.size(), 0.0);
   const int last = *std::max_element(stages_.begin(), stages_.end());
   std::vector<double> y(x.begin(), x.end());
   for (int k = 0; k <= last; ++k) {
     for (std::size_t i = 0; i < bands_.size(); ++i)
-      if (stages_[i] == k) ms[i] = sos_filter_mean_square(band_filters_[i], y);
+      if (stages_[i] == k) {
+        const double rate = std::ldexp(fs_, -k);
+        const auto skip = static_cast<std::size_t>(std::llround(discard_seconds * rate));
+        ms[i] = sos_filter_mean_square(band_filters_[i], y, skip);
+      }
     if (k < last) y = halve_rate(anti_alias_, y);
   }
   return ms;

@@ -15,8 +15,11 @@
 //  * FilterBank — 6th-order Butterworth band-pass filters (order-3 prototype, bilinear transform
 //    with pre-warped edges) in a multirate structure: each band is filtered at the rate
 //    fs/2^k at which 1/16 < f_m/(fs/2^k) ≤ 1/8, after k halvings through a 6th-order Butterworth
-//    anti-alias low-pass at 0.2 × the current rate. Used for time signals where a standard
-//    (class 1, IEC 61260) filter bank is wanted, e.g. measured pass-by signals.
+//    anti-alias low-pass at 0.2 × the current rate. Bands above fs/8 (only at the full rate) use
+//    an 8th-order band-pass (order-4 prototype) because the bilinear warping near fs/2 flattens
+//    the lower skirt. Meets the class-1 attenuation limits (IEC 61260:1995 / ANSI S1.11 values,
+//    see tests) for bands whose upper edge is below fs/2. Used for time signals where a standard
+//    filter bank is wanted (measured pass-by and axle-box signals, `railnoise analyze`).
 #pragma once
 
 #include <span>
@@ -68,9 +71,10 @@ class FilterBank {
  public:
   // Every band's upper edge must lie below fs/2.
   FilterBank(BandSet bands, double fs);
-  // Mean square of each band-filtered signal over the whole record (filters start at rest, so
-  // the start-up transient of each band, a few periods of 1/(f_2 − f_1), is included).
-  std::vector<double> mean_squares(std::span<const double> x) const;
+  // Mean square of each band-filtered signal. The filters start at rest; the first
+  // `discard_seconds` of every band output (its start-up transient lasts a few 1/(f_2 − f_1))
+  // are left out of the average. With 0 the whole record is averaged.
+  std::vector<double> mean_squares(std::span<const double> x, double discard_seconds = 0.0) const;
   // Magnitude of the effective response of band i to a stationary sine at f (0 ≤ f ≤ fs/2),
   // including the anti-alias stages and the folding of f at each halving.
   double response(std::size_t band, double f) const;

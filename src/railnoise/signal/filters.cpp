@@ -220,12 +220,14 @@ std::vector<double> sos_filter(const Sos& sos, std::span<const double> x) {
   return filter_from(sos, std::vector<State>(sos.size()), x);
 }
 
-double sos_filter_mean_square(const Sos& sos, std::span<const double> x) {
-  if (x.empty()) return 0.0;
+double sos_filter_mean_square(const Sos& sos, std::span<const double> x, std::size_t skip) {
+  if (skip >= x.size()) return 0.0;
   std::vector<State> state(sos.size());
   double acc = 0;
-  run_cascade(sos, state, x, [&](std::size_t, double v) { acc += v * v; });
-  return acc / static_cast<double>(x.size());
+  run_cascade(sos, state, x, [&](std::size_t i, double v) {
+    if (i >= skip) acc += v * v;
+  });
+  return acc / static_cast<double>(x.size() - skip);
 }
 
 std::vector<double> zero_phase_filter(const Sos& sos, std::span<const double> x) {

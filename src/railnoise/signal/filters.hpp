@@ -46,8 +46,9 @@ std::complex<double> frequency_response(const Sos& sos, double f, double fs);
 
 // Causal filtering from rest.
 std::vector<double> sos_filter(const Sos& sos, std::span<const double> x);
-// Mean square of the causal filter output, without storing it (filter banks).
-double sos_filter_mean_square(const Sos& sos, std::span<const double> x);
+// Mean square of the causal filter output over samples skip … N−1, without storing the output
+// (filter banks). 0 if skip ≥ N.
+double sos_filter_mean_square(const Sos& sos, std::span<const double> x, std::size_t skip = 0);
 
 // Zero-phase filtering: forward, then backward through the same cascade, so the magnitude is
 // |H|² (−6.02 dB at a Butterworth corner, effective order 2n) and the phase is zero. The ends
