@@ -193,6 +193,8 @@ TEST(Units, ErrorsUnknownUnitsWithSuggestions) {
   EXPECT_TRUE(contains(e, "\"N s/m\"")) << e;
   e = fails("5 kNm");
   EXPECT_TRUE(contains(e, "\"kN m\"")) << e;
+  e = fails("5 Nms/rad");
+  EXPECT_TRUE(contains(e, "\"N m s/rad\"")) << e;
 
   // dB is not a unit.
   e = fails("-3 dB");
@@ -250,6 +252,8 @@ TEST(Units, ParseAsChecksTheDimension) {
             "expected a speed in m/s (e.g. \"100 km/h\"), got a unit of length (m)");
   EXPECT_EQ(fails_as("5 %", u::kLength),
             "expected a length in m (e.g. \"6 mm\"), got a dimensionless unit");
+  EXPECT_EQ(fails_as("1 m", u::kDimensionless),
+            "expected a dimensionless number (e.g. \"0.25\"), got a unit of length (m)");
   EXPECT_EQ(fails_as("1 kg/s^3", u::kForce),
             "expected a force in N (e.g. \"100 kN\"), got a unit of dimension kg/s^3");
 

@@ -253,25 +253,39 @@ std::string special_hint(std::string_view sym) {
   return {};
 }
 
+// Splits sym into the largest number of valid unit symbols, or returns {} if it cannot be split.
+std::vector<std::string> split_into_symbols(std::string_view sym) {
+  if (sym.empty()) return {};
+  std::vector<std::string> best;
+  if (resolve_symbol(sym)) best = {std::string(sym)};
+  for (std::size_t cut = 1; cut < sym.size(); ++cut) {
+    const std::string_view head = sym.substr(0, cut);
+    if (!resolve_symbol(head)) continue;
+    std::vector<std::string> rest = split_into_symbols(sym.substr(cut));
+    if (rest.empty() || rest.size() + 1 <= best.size()) continue;
+    rest.insert(rest.begin(), std::string(head));
+    best = std::move(rest);
+  }
+  return best;
+}
+
 std::string unknown_unit_message(std::string_view sym, std::string_view unit_text,
                                  std::size_t pos) {
   if (std::string h = special_hint(sym); !h.empty()) return h;
 
-  const std::vector<std::string> symbols = all_symbols();
-  // Two units run together: "Ns" -> "N s", "Nm" -> "N m".
-  for (std::size_t cut = 1; cut < sym.size(); ++cut) {
-    const std::string_view left = sym.substr(0, cut), right = sym.substr(cut);
-    if (resolve_symbol(left) && resolve_symbol(right)) {
-      std::string fixed(unit_text);
-      fixed.replace(pos, sym.size(), std::string(left) + " " + std::string(right));
-      return fmt::format(
-          "unknown unit \"{}\"; separate units by a space or '*', e.g. write \"{}\"", sym, fixed);
-    }
+  // Units run together: "Ns" -> "N s", "Nms" -> "N m s" (the split into the most valid symbols).
+  if (const std::vector<std::string> pieces = split_into_symbols(sym); pieces.size() > 1) {
+    std::string joined;
+    for (const auto& p : pieces) joined += (joined.empty() ? "" : " ") + p;
+    std::string fixed(unit_text);
+    fixed.replace(pos, sym.size(), joined);
+    return fmt::format("unknown unit \"{}\"; separate units by a space or '*', e.g. write \"{}\"",
+                       sym, fixed);
   }
   // Same letters, other case: "kn" -> "kN", "hz" -> "Hz", "mn" -> "MN" or "mN".
   std::vector<std::string> case_matches;
   const std::string lower = ascii_lower(sym);
-  for (const auto& s : symbols)
+  for (const auto& s : all_symbols())
     if (ascii_lower(s) == lower) case_matches.push_back(s);
   if (!case_matches.empty())
     return fmt::format("unknown unit \"{}\" (unit symbols are case-sensitive); did you mean {}?",
@@ -569,7 +583,7 @@ struct NamedDimension {
 };
 
 const std::array<NamedDimension, 23> kNamed{{
-    {kDimensionless, "dimensionless number (ratio or angle)", "1", "0.25"},
+    {kDimensionless, "dimensionless number", "1", "0.25"},
     {kLength, "length", "m", "6 mm"},
     {kMass, "mass", "kg", "150 kg"},
     {kTime, "time", "s", "10 ms"},

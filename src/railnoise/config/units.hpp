@@ -48,7 +48,7 @@ inline constexpr Dimension kPower{2, 4, -6};                // W
 std::string si_unit_name(Dimension d);
 
 // Human name of a dimension for messages: "stiffness", "damping coefficient", "speed", ...
-// kDimensionless (= kAngle) is "dimensionless number (ratio or angle)". A dimension without a
+// kDimensionless (= kAngle) is "dimensionless number". A dimension without a
 // table entry is named from its SI unit, e.g. "quantity in kg/s^3".
 std::string dimension_name(Dimension d);
 
