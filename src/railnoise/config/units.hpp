@@ -66,6 +66,10 @@ struct ParsedQuantity {
 // the denominator), powers by '^' (integer or .5 steps, e.g. m^1.5, m^-1) or '²'/'³',
 // SI prefixes n u µ m c k M G on any base unit.
 // Base units: m, g, s, N, Pa, Hz, J, W, rad, deg, h (hour), min, t (tonne), %.
+// Also: "°" for deg, superscripts (m², s⁻¹), digits after a symbol (m3), "1/m", blanks incl.
+// no-break spaces, and the micro sign or Greek mu for u. Refused with a hint: "dB", "Ns", wrong
+// case ("kn" -> "kN"). Note: POSIX <signal.h> defines a macro si_value (siginfo_t); a file that
+// includes it (GoogleTest does) must #undef si_value before using ParsedQuantity::si_value.
 // Returns std::nullopt and fills *error with a sentence on failure (unknown unit, trailing text).
 std::optional<ParsedQuantity> parse_quantity(std::string_view text, std::string* error);
 
