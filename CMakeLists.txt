@@ -38,7 +38,7 @@ endif()
 add_library(railnoise_lib STATIC ${RAILNOISE_SOURCES})
 target_include_directories(railnoise_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(railnoise_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-                      PkgConfig::FFTW3 PkgConfig::TOMLPP ${LAPACK_LIBRARIES})
+                      PkgConfig::FFTW3 PkgConfig::TOMLPP lapacke ${LAPACK_LIBRARIES})
 target_compile_definitions(railnoise_lib PUBLIC RAILNOISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            RAILNOISE_VERSION="${PROJECT_VERSION}" EIGEN_MPL2_ONLY)
 target_compile_options(railnoise_lib PUBLIC -Wall -Wextra -Wno-unused-parameter)
@@ -47,7 +47,11 @@ if(RAILNOISE_NATIVE)
 endif()
 
 if(NOT RAILNOISE_ONLY_MODULES)
-  add_executable(railnoise apps/railnoise/main.cpp)
+  # The built-in default case is the bundled seed 000 case, embedded at build time.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/insulated_joint_100kmh.toml)
+  file(READ ${PROJECT_SOURCE_DIR}/cases/insulated_joint_100kmh.toml RAILNOISE_DEFAULT_CASE_TEXT)
+  configure_file(apps/railnoise/default_case.cpp.in ${CMAKE_BINARY_DIR}/generated/default_case.cpp @ONLY)
+  add_executable(railnoise apps/railnoise/main.cpp ${CMAKE_BINARY_DIR}/generated/default_case.cpp)
   target_link_libraries(railnoise PRIVATE railnoise_lib CLI11::CLI11)
 endif()
 

@@ -1,1 +1,222 @@
-int main() { return 0; }
+// SPDX-License-Identifier: GPL-3.0-or-later
+// railnoise command line: parse arguments, call the stages, map errors to exit codes.
+//   0 success, 2 bad input (file, line, key, value, rule), 3 numerical failure, 1 internal error.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "railnoise/config/case_io.hpp"
+#include "railnoise/core/error.hpp"
+#include "railnoise/dynamics/frf.hpp"
+#include "railnoise/dynamics/interaction.hpp"
+#include "railnoise/dynamics/setup.hpp"
+#include "railnoise/output/results.hpp"
+
+namespace railnoise::app {
+extern const char* const kDefaultCaseToml;
+}
+
+namespace fs = std::filesystem;
+using namespace railnoise;
+
+namespace {
+
+std::vector<fs::path> case_folders() {
+  std::vector<fs::path> dirs;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "cases");
+  dirs.push_back(fs::path(RAILNOISE_SOURCE_DIR) / "cases");
+  return dirs;
+}
+
+// A case argument: a file path, or the name of a bundled case.
+std::string find_case(const std::string& arg) {
+  if (fs::exists(arg)) return arg;
+  for (const auto& d : case_folders()) {
+    const fs::path p = d / (arg + (arg.ends_with(".toml") ? "" : ".toml"));
+    if (fs::exists(p)) return p.string();
+  }
+  throw InputError(Diagnostic{arg, 0, 0, "", "",
+                              "no such case file, and no bundled case of that name (see `railnoise cases`)"});
+}
+
+config::Case load_case(const std::string& arg, const std::vector<std::string>& sets) {
+  if (arg.empty()) return config::read_case_text(app::kDefaultCaseToml, "<built-in default case>", sets);
+  return config::read_case_file(find_case(arg), sets);
+}
+
+void print_diagnostics(const InputError& e) {
+  const auto& ds = e.diagnostics();
+  fmt::print(stderr, "railnoise: {} problem{} in the input:\n", ds.size(), ds.size() == 1 ? "" : "s");
+  for (const auto& d : ds) fmt::print(stderr, "  {}\n", d.format());
+}
+
+void print_warnings(const std::vector<std::string>& ws) {
+  for (const auto& w : ws) fmt::print(stderr, "railnoise: warning: {}\n", w);
+}
+
+int cmd_run(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets, bool quiet) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const config::Case c = load_case(case_arg, sets);
+  auto pr = dynamics::prepare_run(c);
+  print_warnings(pr.warnings);
+  const double sim_time = pr.settings.dt_s * pr.settings.steps;
+  if (!quiet)
+    fmt::print(stderr, "railnoise: {}: {} steps of {:.3g} s ({} scheme), {} DOFs, {} rail elements\n",
+               pr.resolved.name, pr.settings.steps, pr.settings.dt_s, pr.resolved.run.scheme,
+               pr.track->dof_count(), pr.track->element_count());
+  dynamics::ProgressCallback progress;
+  if (!quiet)
+    progress = [&](double frac, double t, double wall) {
+      if (wall < 1.0 && frac < 1.0) return;
+      const double left = frac > 0 ? wall * (1 - frac) / frac : 0;
+      fmt::print(stderr, "\r  {:5.1f} %  t = {:.4f} of {:.4f} s  elapsed {:.1f} s, about {:.1f} s left   ",
+                 100 * frac, t, sim_time, wall, left);
+      if (frac >= 1.0) fmt::print(stderr, "\n");
+    };
+  const auto result = dynamics::simulate(pr.model, pr.settings, progress);
+  const std::string dir = output::results_directory(pr.resolved, out);
+  output::write_run_results(dir, pr, result);
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const auto& w : result.wheels)
+    fmt::print("{}: static {:.1f} kN, peak {:.1f} kN at x = {:.4f} m, min {:.1f} kN, contact lost {:.2f} ms\n",
+               w.name, w.static_force_N / 1e3, w.peak_force_N / 1e3, w.x_at_peak_m, w.min_force_N / 1e3,
+               1e3 * w.contact_loss_s);
+  fmt::print("results in {}/ (summary.json, time_history.csv, case.resolved.toml); solver {:.2f} s, total {:.2f} s\n",
+             dir, result.wall_time_s, total);
+  return 0;
+}
+
+int cmd_frf(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets) {
+  const config::Case c = load_case(case_arg, sets);
+  const auto r = dynamics::compute_frf(c);
+  print_warnings(r.warnings);
+  const std::string dir = output::results_directory(r.resolved, out);
+  output::write_frf_results(dir, r);
+  fmt::print("virtual hammer test, wheel removed: {:.0f} .. {:.0f} Hz in {:.0f} Hz steps, {} DOFs\n",
+             r.f_Hz.front(), r.f_Hz.back(), r.resolved.frf.f_step_Hz, r.dofs);
+  fmt::print("{:<18} {:>12} {:>12}  {}\n", "resonance", "estimate Hz", "FE peak Hz", "curve");
+  for (const auto& x : r.resonances)
+    fmt::print("{:<18} {:>12.0f} {:>12.0f}  {}\n", x.name, x.estimate_Hz, x.found_Hz, x.where);
+  fmt::print("peaks above the sleeper: {}\n", fmt::join(r.peaks_above_sleeper_Hz, ", "));
+  fmt::print("peaks at mid-span:       {}\n", fmt::join(r.peaks_mid_span_Hz, ", "));
+  fmt::print("results in {}/ (frf.csv, frf_summary.json, case.resolved.toml)\n", dir);
+  return 0;
+}
+
+int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets) {
+  std::vector<Diagnostic> problems;
+  config::Case c;
+  if (case_arg.empty()) {
+    auto r = config::try_read_case_text(app::kDefaultCaseToml, "<built-in default case>", sets);
+    c = r.c;
+    problems = r.problems;
+  } else {
+    const std::string path = find_case(case_arg);
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    auto r = config::try_read_case_text(ss.str(), path, sets);
+    c = r.c;
+    problems = r.problems;
+  }
+  if (problems.empty()) {
+    auto more = dynamics::validate_case(c);
+    problems.insert(problems.end(), more.begin(), more.end());
+  }
+  if (problems.empty()) {
+    try {
+      auto pr = dynamics::prepare_run(c);
+      print_warnings(pr.warnings);
+      fmt::print("{}: ok ({} steps of {:.3g} s, {} DOFs)\n", c.name, pr.settings.steps, pr.settings.dt_s,
+                 pr.track->dof_count());
+      return 0;
+    } catch (const InputError& e) {
+      problems = e.diagnostics();
+    }
+  }
+  print_diagnostics(InputError(problems));
+  return 2;
+}
+
+int cmd_cases() {
+  for (const auto& d : case_folders()) {
+    if (!fs::is_directory(d)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(d))
+      if (e.path().extension() == ".toml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      std::string desc;
+      try {
+        desc = config::read_case_file(f.string()).description;
+      } catch (const std::exception& e) {
+        desc = "(does not load: see railnoise check)";
+      }
+      fmt::print("{:<28} {}\n", f.stem().string(), desc);
+    }
+    return 0;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"railnoise: wheel-rail impact and rolling noise"};
+  app.require_subcommand(1);
+  std::string case_arg, out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+
+  auto* run = app.add_subcommand("run", "simulate a case (no CASE: the built-in seed 000 insulated joint)");
+  run->add_option("case", case_arg, "case file or bundled case name");
+  run->add_option("--out", out, "results folder (default results/<case name>)");
+  run->add_option("--set", sets, "override a key: --set run.speed=\"120 km/h\"")->take_all();
+  run->add_flag("--quiet", quiet, "no progress on stderr");
+
+  auto* frf = app.add_subcommand("frf", "virtual hammer test: track receptance and inertance");
+  frf->add_option("case", case_arg, "case file or bundled case name")->required();
+  frf->add_option("--out", out, "results folder");
+  frf->add_option("--set", sets, "override a key")->take_all();
+
+  auto* check = app.add_subcommand("check", "validate a case and list every problem");
+  check->add_option("case", case_arg, "case file or bundled case name");
+  check->add_option("--set", sets, "override a key")->take_all();
+
+  auto* cases = app.add_subcommand("cases", "list the bundled cases");
+  auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*run) return cmd_run(case_arg, out, sets, quiet);
+    if (*frf) return cmd_frf(case_arg, out, sets);
+    if (*check) return cmd_check(case_arg, sets);
+    if (*cases) return cmd_cases();
+    if (*fmt_cmd) {
+      fmt::print("{}", config::case_format_reference());
+      return 0;
+    }
+  } catch (const InputError& e) {
+    print_diagnostics(e);
+    return 2;
+  } catch (const NumericalError& e) {
+    fmt::print(stderr, "railnoise: numerical failure: {}\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "railnoise: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

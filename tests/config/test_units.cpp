@@ -9,11 +9,6 @@
 #include <string>
 #include <vector>
 
-// POSIX <signal.h> (pulled in by GoogleTest) defines a macro named si_value (siginfo_t), which
-// would rewrite ParsedQuantity::si_value in this file.
-#ifdef si_value
-#undef si_value
-#endif
 
 namespace u = railnoise::units;
 
@@ -37,7 +32,7 @@ u::ParsedQuantity ok(const std::string& text) {
 std::string fails(const std::string& text) {
   std::string err;
   auto q = u::parse_quantity(text, &err);
-  EXPECT_FALSE(q.has_value()) << "\"" << text << "\" should be rejected, gave " << q->si_value;
+  EXPECT_FALSE(q.has_value()) << "\"" << text << "\" should be rejected, gave " << q->value_in_si;
   EXPECT_FALSE(err.empty()) << text;
   return err;
 }
@@ -90,32 +85,32 @@ TEST(Units, BriefExamples) {
   };
   for (const auto& c : cases) {
     const auto q = ok(c.text);
-    EXPECT_DOUBLE_EQ(q.si_value, c.si) << c.text;
+    EXPECT_DOUBLE_EQ(q.value_in_si, c.si) << c.text;
     EXPECT_EQ(q.dimension, c.dim) << c.text;
   }
 }
 
 TEST(Units, KilometresPerHourIsExactlyOneOverThreePointSix) {
   // 1000/3600 applied as one rational factor: correctly rounded 250/9 and 1/3.6.
-  EXPECT_EQ(ok("100 km/h").si_value, 100000.0 / 3600.0);
-  EXPECT_EQ(ok("36 km/h").si_value, 10.0);
-  EXPECT_EQ(ok("3.6 km/h").si_value, 1.0);
-  EXPECT_EQ(ok("360 km/h").si_value, 100.0);
+  EXPECT_EQ(ok("100 km/h").value_in_si, 100000.0 / 3600.0);
+  EXPECT_EQ(ok("36 km/h").value_in_si, 10.0);
+  EXPECT_EQ(ok("3.6 km/h").value_in_si, 1.0);
+  EXPECT_EQ(ok("360 km/h").value_in_si, 100.0);
 }
 
 TEST(Units, MetreVersusMilliPrefix) {
   EXPECT_EQ(ok("1 m").dimension, u::kLength);
-  EXPECT_DOUBLE_EQ(ok("1 m").si_value, 1.0);
-  EXPECT_DOUBLE_EQ(ok("1 mm").si_value, 1e-3);
+  EXPECT_DOUBLE_EQ(ok("1 m").value_in_si, 1.0);
+  EXPECT_DOUBLE_EQ(ok("1 mm").value_in_si, 1e-3);
   EXPECT_EQ(ok("2 ms").dimension, u::kTime);
-  EXPECT_DOUBLE_EQ(ok("2 ms").si_value, 2e-3);
+  EXPECT_DOUBLE_EQ(ok("2 ms").value_in_si, 2e-3);
   EXPECT_EQ(ok("3 min").dimension, u::kTime);
-  EXPECT_DOUBLE_EQ(ok("3 min").si_value, 180.0);
-  EXPECT_DOUBLE_EQ(ok("2 h").si_value, 7200.0);
+  EXPECT_DOUBLE_EQ(ok("3 min").value_in_si, 180.0);
+  EXPECT_DOUBLE_EQ(ok("2 h").value_in_si, 7200.0);
   EXPECT_EQ(ok("1 Mg").dimension, u::kMass);
-  EXPECT_DOUBLE_EQ(ok("1 Mg").si_value, 1000.0);  // megagram = tonne
-  EXPECT_DOUBLE_EQ(ok("1 mg").si_value, 1e-6);
-  EXPECT_DOUBLE_EQ(ok("1 m s").si_value, 1.0);  // metre second, not millisecond
+  EXPECT_DOUBLE_EQ(ok("1 Mg").value_in_si, 1000.0);  // megagram = tonne
+  EXPECT_DOUBLE_EQ(ok("1 mg").value_in_si, 1e-6);
+  EXPECT_DOUBLE_EQ(ok("1 m s").value_in_si, 1.0);  // metre second, not millisecond
   EXPECT_EQ(ok("1 m s").dimension, (u::Dimension{0, 2, 2}));
   EXPECT_EQ(ok("5 m/s").dimension, u::kSpeed);
 }
@@ -128,30 +123,30 @@ TEST(Units, SiPrefixes) {
     for (const char* base : {"m", "s", "N", "Pa", "Hz", "J", "W", "rad"}) {
       const std::string text = std::string("3 ") + p + base;
       const auto q = ok(text);
-      EXPECT_NEAR(q.si_value, 3 * f, 1e-15 * 3 * f) << text;
+      EXPECT_NEAR(q.value_in_si, 3 * f, 1e-15 * 3 * f) << text;
     }
     const std::string grams = std::string("3 ") + p + "g";
-    EXPECT_NEAR(ok(grams).si_value, 3e-3 * f, 1e-15 * 3e-3 * f) << grams;
+    EXPECT_NEAR(ok(grams).value_in_si, 3e-3 * f, 1e-15 * 3e-3 * f) << grams;
   }
   // Prefixes only on SI symbols.
   for (const char* bad : {"1 kh", "1 kt", "1 mmin", "1 k%", "1 kdeg"}) fails(bad);
 }
 
 TEST(Units, NumbersSignsAndExponents) {
-  EXPECT_DOUBLE_EQ(ok("-3.5e-2 mm").si_value, -3.5e-5);
-  EXPECT_DOUBLE_EQ(ok("+2 m").si_value, 2.0);
-  EXPECT_DOUBLE_EQ(ok("\u22124 m").si_value, -4.0);  // Unicode minus sign
-  EXPECT_DOUBLE_EQ(ok("1E3 N").si_value, 1000.0);
-  EXPECT_DOUBLE_EQ(ok("2.5E+3 N").si_value, 2500.0);
-  EXPECT_DOUBLE_EQ(ok(".5 m").si_value, 0.5);
-  EXPECT_DOUBLE_EQ(ok("6mm").si_value, 0.006);
-  EXPECT_DOUBLE_EQ(ok("1e3mm").si_value, 1.0);
-  EXPECT_DOUBLE_EQ(ok("  7 kN \t").si_value, 7000.0);
-  EXPECT_DOUBLE_EQ(ok("7\u00A0kN").si_value, 7000.0);  // no-break space
+  EXPECT_DOUBLE_EQ(ok("-3.5e-2 mm").value_in_si, -3.5e-5);
+  EXPECT_DOUBLE_EQ(ok("+2 m").value_in_si, 2.0);
+  EXPECT_DOUBLE_EQ(ok("\u22124 m").value_in_si, -4.0);  // Unicode minus sign
+  EXPECT_DOUBLE_EQ(ok("1E3 N").value_in_si, 1000.0);
+  EXPECT_DOUBLE_EQ(ok("2.5E+3 N").value_in_si, 2500.0);
+  EXPECT_DOUBLE_EQ(ok(".5 m").value_in_si, 0.5);
+  EXPECT_DOUBLE_EQ(ok("6mm").value_in_si, 0.006);
+  EXPECT_DOUBLE_EQ(ok("1e3mm").value_in_si, 1.0);
+  EXPECT_DOUBLE_EQ(ok("  7 kN \t").value_in_si, 7000.0);
+  EXPECT_DOUBLE_EQ(ok("7\u00A0kN").value_in_si, 7000.0);  // no-break space
   const auto bare = ok("1.3e9");
-  EXPECT_DOUBLE_EQ(bare.si_value, 1.3e9);
+  EXPECT_DOUBLE_EQ(bare.value_in_si, 1.3e9);
   EXPECT_EQ(bare.dimension, u::kDimensionless);
-  EXPECT_DOUBLE_EQ(ok("-0.25").si_value, -0.25);
+  EXPECT_DOUBLE_EQ(ok("-0.25").value_in_si, -0.25);
 }
 
 TEST(Units, Powers) {
@@ -167,10 +162,10 @@ TEST(Units, Powers) {
   EXPECT_EQ(ok("1 N s/m^2").dimension, u::kDampingPerLength);
   EXPECT_EQ(ok("1 kg^0.5").dimension, (u::Dimension{1, 0, 0}));
   // Half powers of prefixed units: (1 mm)^1.5 = 1e-4.5 m^1.5.
-  EXPECT_NEAR(ok("1 N/mm^1.5").si_value, std::pow(1e3, 1.5), 1e-9);
-  EXPECT_DOUBLE_EQ(ok("1 g/cm^3").si_value, 1000.0);
-  EXPECT_DOUBLE_EQ(ok("1 km^2").si_value, 1e6);
-  EXPECT_DOUBLE_EQ(ok("1 MN/m^1.5").si_value, 1e6);
+  EXPECT_NEAR(ok("1 N/mm^1.5").value_in_si, std::pow(1e3, 1.5), 1e-9);
+  EXPECT_DOUBLE_EQ(ok("1 g/cm^3").value_in_si, 1000.0);
+  EXPECT_DOUBLE_EQ(ok("1 km^2").value_in_si, 1e6);
+  EXPECT_DOUBLE_EQ(ok("1 MN/m^1.5").value_in_si, 1e6);
 }
 
 TEST(Units, ErrorsUnknownUnitsWithSuggestions) {
@@ -302,7 +297,7 @@ TEST(Units, EveryNamedUnitAndExampleParsesBack) {
     const std::string one = "1 " + u::si_unit_name(d);
     const auto q = ok(one);
     EXPECT_EQ(q.dimension, d) << one;
-    EXPECT_DOUBLE_EQ(q.si_value, 1.0) << one;
+    EXPECT_DOUBLE_EQ(q.value_in_si, 1.0) << one;
     std::string err;
     EXPECT_TRUE(u::parse_as(u::dimension_example(d), d, &err).has_value())
         << u::dimension_example(d) << ": " << err;

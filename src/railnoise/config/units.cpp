@@ -556,7 +556,7 @@ std::optional<Detailed> parse_detailed(std::string_view text, std::string* error
   const std::string_view unit_text = trim(t.substr(number->length));
   Detailed d;
   if (unit_text.empty()) {
-    d.q.si_value = number->value;
+    d.q.value_in_si = number->value;
     d.q.dimension = kDimensionless;
     return d;
   }
@@ -567,7 +567,7 @@ std::optional<Detailed> parse_detailed(std::string_view text, std::string* error
     if (error) *error = fmt::format("\"{}\" is out of range once converted to SI", t);
     return std::nullopt;
   }
-  d.q.si_value = v;
+  d.q.value_in_si = v;
   d.q.dimension = expr->dimension;
   d.unit = std::move(expr);
   return d;
@@ -666,7 +666,7 @@ std::optional<ParsedQuantity> parse_quantity(std::string_view text, std::string*
 std::optional<double> parse_as(std::string_view text, Dimension expected, std::string* error) {
   auto d = parse_detailed(text, error);
   if (!d) return std::nullopt;
-  if (!d->unit) return d->q.si_value;  // bare number: SI
+  if (!d->unit) return d->q.value_in_si;  // bare number: SI
 
   const NamedDimension* want = find_named(expected);
   const std::string expected_text =
@@ -685,7 +685,7 @@ std::optional<double> parse_as(std::string_view text, Dimension expected, std::s
             expected_text);
       return std::nullopt;
     }
-    return d->q.si_value;
+    return d->q.value_in_si;
   }
 
   std::string got;

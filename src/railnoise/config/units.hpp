@@ -57,7 +57,7 @@ std::string dimension_name(Dimension d);
 std::string dimension_example(Dimension d);
 
 struct ParsedQuantity {
-  double si_value = 0.0;  // value converted to SI
+  double value_in_si = 0.0;  // value converted to SI
   Dimension dimension;    // dimension of the unit that was written
 };
 
@@ -68,8 +68,7 @@ struct ParsedQuantity {
 // Base units: m, g, s, N, Pa, Hz, J, W, rad, deg, h (hour), min, t (tonne), %.
 // Also: "°" for deg, superscripts (m², s⁻¹), digits after a symbol (m3), "1/m", blanks incl.
 // no-break spaces, and the micro sign or Greek mu for u. Refused with a hint: "dB", "Ns", wrong
-// case ("kn" -> "kN"). Note: POSIX <signal.h> defines a macro si_value (siginfo_t); a file that
-// includes it (GoogleTest does) must #undef si_value before using ParsedQuantity::si_value.
+// case ("kn" -> "kN").
 // Returns std::nullopt and fills *error with a sentence on failure (unknown unit, trailing text).
 std::optional<ParsedQuantity> parse_quantity(std::string_view text, std::string* error);
 

@@ -60,6 +60,22 @@ std::vector<double> SymmetricBandMatrix::diagonal() const {
   return d;
 }
 
+Eigen::SparseMatrix<double> SymmetricBandMatrix::to_sparse() const {
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(ab_.size() * 2);
+  for (int j = 0; j < n_; ++j)
+    for (int d = 0; d <= kd_ && j + d < n_; ++d) {
+      const double v = ab_[static_cast<std::size_t>(j) * (kd_ + 1) + d];
+      if (v == 0.0) continue;
+      t.emplace_back(j + d, j, v);
+      if (d) t.emplace_back(j, j + d, v);
+    }
+  Eigen::SparseMatrix<double> S(n_, n_);
+  S.setFromTriplets(t.begin(), t.end());
+  S.makeCompressed();
+  return S;
+}
+
 BandCholesky::BandCholesky(const SymmetricBandMatrix& A)
     : n_(A.size()), kd_(A.half_bandwidth()), factor_(A.storage()) {
   const int info = LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', n_, kd_, factor_.data(), kd_ + 1);

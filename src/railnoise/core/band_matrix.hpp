@@ -7,6 +7,8 @@
 #include <complex>
 #include <vector>
 
+#include <Eigen/SparseCore>
+
 namespace railnoise {
 
 class SymmetricBandMatrix {
@@ -33,6 +35,10 @@ class SymmetricBandMatrix {
   std::vector<double> diagonal() const;
 
   const std::vector<double>& storage() const { return ab_; }  // (kd+1) x n, column-major
+
+  // Both triangles as an Eigen sparse matrix (for the time loop: compressed products and a
+  // sparse Cholesky with natural ordering keep the band without per-column call overhead).
+  Eigen::SparseMatrix<double> to_sparse() const;
 
  private:
   int n_ = 0, kd_ = 0;

@@ -303,44 +303,59 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
   if (s.scheme == Scheme::Newmark) {
     // Average acceleration (beta = 1/4, gamma = 1/2): unconditionally stable, no numerical damping.
     const double a0 = 4.0 / (dt * dt), a1 = 2.0 / dt, a2 = 4.0 / dt;
-    SymmetricBandMatrix Keff = T.stiffness();
-    Keff.add_scaled(a0, T.mass());
-    Keff.add_scaled(a1, T.damping());
-    const BandCholesky chol(Keff);
+    using SpMat = Eigen::SparseMatrix<double>;
+    const SpMat Ms = T.mass().to_sparse(), Cs = T.damping().to_sparse();
+    const SpMat Keff = SpMat(T.stiffness().to_sparse() + a0 * Ms + a1 * Cs);
+    // Natural ordering keeps the band: the factor has no fill outside it.
+    Eigen::SimplicialLLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> chol(Keff);
+    if (chol.info() != Eigen::Success)
+      throw NumericalError("the track system matrix is not positive definite; check that every part "
+                           "of the track is supported");
+    const auto L = chol.matrixL();
+    const auto U = chol.matrixU();
+    auto solve_in_place = [&](VectorXd& x) {
+      L.solveInPlace(x);
+      U.solveInPlace(x);
+    };
     const Eigen::MatrixXd Gv = (V.K + a0 * V.M + a1 * V.C).inverse();
+    const Eigen::MatrixXd VM = V.M, VC = V.C;
     // Columns of Keff^{-1} for the 4 DOFs of the element under each wheel (refreshed on change).
     std::vector<Eigen::MatrixXd> H(nw, Eigen::MatrixXd::Zero(nt, 4));
     std::vector<int> H_element(nw, -1);
     std::vector<VectorXd> hN(nw, VectorXd::Zero(nt));
     Eigen::MatrixXd A(nw, nw);
-    VectorXd dstar(nw), us, zs;
+    VectorXd dstar(nw), col(nt), u_old(nt), z_old(nv), zr(nv);
 
     for (std::size_t n = 0; n < s.steps; ++n) {
       const double t1 = (n + 1) * dt;
       // Predictor: response to everything but the contact forces of step n+1.
-      tmp = a0 * u + a2 * v + a;
-      T.mass().multiply(tmp.data(), rhs.data());
-      tmp = a1 * u + v;
-      T.damping().multiply(tmp.data(), rhs.data(), 1.0, 1.0);
+      tmp.noalias() = a0 * u + a2 * v + a;
+      rhs.noalias() = Ms * tmp;
+      tmp.noalias() = a1 * u + v;
+      rhs.noalias() += Cs * tmp;
       rhs += fg;
-      chol.solve_in_place(rhs.data());
-      us = rhs;
-      rv = V.gravity + V.M * (a0 * z + a2 * zv + za) + V.C * (a1 * z + zv);
-      zs = Gv * rv;
+      solve_in_place(rhs);  // rhs now holds u*
+      zr.noalias() = a0 * z + a2 * zv + za;
+      rv.noalias() = VM * zr;
+      zr.noalias() = a1 * z + zv;
+      rv.noalias() += VC * zr;
+      rv += V.gravity;
+      z_old = z;
+      z.noalias() = Gv * rv;  // z*
       // Contact compliances at the new contact points.
       for (int w = 0; w < nw; ++w) {
         pts[w] = T.rail_point(m.trajectories[w].contact_x_m[n + 1]);
         if (pts[w].element != H_element[w]) {
           for (int q = 0; q < 4; ++q) {
-            VectorXd col = VectorXd::Zero(nt);
+            col.setZero();
             col(pts[w].dofs[q]) = 1.0;
-            chol.solve_in_place(col.data());
+            solve_in_place(col);
             H[w].col(q) = col;
           }
           H_element[w] = pts[w].element;
         }
         hN[w].noalias() = H[w] * pts[w].shape;
-        dstar(w) = zs(V.wheel_dofs[w]) - dot4(pts[w], us.data()) - m.trajectories[w].drop_m[n + 1];
+        dstar(w) = z(V.wheel_dofs[w]) - dot4(pts[w], rhs.data()) - m.trajectories[w].drop_m[n + 1];
       }
       for (int i = 0; i < nw; ++i)
         for (int j = 0; j < nw; ++j)
@@ -361,21 +376,19 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
         if (nw == 1 || change <= 1e-9 * (1.0 + F.cwiseAbs().maxCoeff())) break;
         if (sweep == 199) throw NumericalError(fmt::format("contact forces did not converge at t = {:.6f} s", t1));
       }
-      // Corrector.
-      VectorXd u_new = us;
-      VectorXd z_new = zs;
+      // Corrector: add the response to the contact forces, then Newmark updates of v and a.
       for (int w = 0; w < nw; ++w) {
-        u_new.noalias() += F(w) * hN[w];
-        z_new.noalias() -= F(w) * Gv.col(V.wheel_dofs[w]);
+        rhs.noalias() += F(w) * hN[w];
+        z.noalias() -= F(w) * Gv.col(V.wheel_dofs[w]);
       }
-      VectorXd a_new = a0 * (u_new - u) - a2 * v - a;
-      v += 0.5 * dt * (a + a_new);
-      a = a_new;
-      u = u_new;
-      VectorXd za_new = a0 * (z_new - z) - a2 * zv - za;
-      zv += 0.5 * dt * (za + za_new);
-      za = za_new;
-      z = z_new;
+      u_old = u;
+      u = rhs;
+      tmp.noalias() = a0 * (u - u_old) - a2 * v - a;  // a_{n+1}
+      v.noalias() += 0.5 * dt * (a + tmp);
+      a = tmp;
+      zr.noalias() = a0 * (z - z_old) - a2 * zv - za;
+      zv.noalias() += 0.5 * dt * (za + zr);
+      za = zr;
       record(n + 1, t1);
       statistics(n + 1, t1);
       report(n + 1);
