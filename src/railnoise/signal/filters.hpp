@@ -54,7 +54,10 @@ double sos_filter_mean_square(const Sos& sos, std::span<const double> x, std::si
 // |H|² (−6.02 dB at a Butterworth corner, effective order 2n) and the phase is zero. The ends
 // are extended by odd reflection over three time constants of the slowest pole (at least
 // 3(2·sections + 1) samples, at most N − 1) and the states start in steady state for the end
-// value (as scipy's sosfiltfilt), which suppresses start-up transients.
+// value (as scipy's sosfiltfilt), which suppresses start-up transients. Where an end sample
+// lies away from the local mean (a tone ending mid-cycle), the odd reflection shifts that mean
+// by up to twice the distance, and a residual end effect decays over a few time constants of
+// the slowest pole.
 std::vector<double> zero_phase_filter(const Sos& sos, std::span<const double> x);
 
 // Zero-phase Butterworth filtering of a time history (checked input; order n per pass).
