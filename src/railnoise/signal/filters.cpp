@@ -2,6 +2,7 @@
 #include "railnoise/signal/filters.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -89,6 +90,22 @@ void run_cascade(const Sos& sos, std::vector<State>& state, std::span<const doub
     for (std::size_t j = 0; j < sos.size(); ++j) v = step(sos[j], state[j], v);
     sink(i, v);
   }
+}
+
+// Σ y² over samples skip … N−1 of an N-section cascade with local copies of coefficients and
+// states (no aliasing with the input, so the compiler keeps them in registers).
+template <std::size_t N>
+double fixed_cascade_sum_of_squares(const Sos& sos, std::span<const double> x, std::size_t skip) {
+  std::array<Biquad, N> b;
+  std::array<State, N> st{};
+  std::copy_n(sos.begin(), N, b.begin());
+  double acc = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double v = x[i];
+    for (std::size_t j = 0; j < N; ++j) v = step(b[j], st[j], v);
+    if (i >= skip) acc += v * v;
+  }
+  return acc;
 }
 
 // Steady-state section states for a constant input u (DF2T): y = G u with the section DC gain G,
@@ -222,11 +239,19 @@ std::vector<double> sos_filter(const Sos& sos, std::span<const double> x) {
 
 double sos_filter_mean_square(const Sos& sos, std::span<const double> x, std::size_t skip) {
   if (skip >= x.size()) return 0.0;
-  std::vector<State> state(sos.size());
   double acc = 0;
-  run_cascade(sos, state, x, [&](std::size_t i, double v) {
-    if (i >= skip) acc += v * v;
-  });
+  switch (sos.size()) {  // fixed-size cascades keep coefficients and states in registers
+    case 1: acc = fixed_cascade_sum_of_squares<1>(sos, x, skip); break;
+    case 2: acc = fixed_cascade_sum_of_squares<2>(sos, x, skip); break;
+    case 3: acc = fixed_cascade_sum_of_squares<3>(sos, x, skip); break;
+    case 4: acc = fixed_cascade_sum_of_squares<4>(sos, x, skip); break;
+    default: {
+      std::vector<State> state(sos.size());
+      run_cascade(sos, state, x, [&](std::size_t i, double v) {
+        if (i >= skip) acc += v * v;
+      });
+    }
+  }
   return acc / static_cast<double>(x.size() - skip);
 }
 
