@@ -3,8 +3,8 @@
 // (Torrence & Compo 1998, "A practical guide to wavelet analysis", BAMS 79, eqs. 1–4, 12).
 //
 //   ψ̂(sω) ∝ e^{−(sω − ω0)²/2} for ω > 0 (0 for ω ≤ 0), ω0 = 6.
-//   W_n(s) = Σ_k x̂_k Ψ(sω_k) e^{iω_k n δt} (inverse FFT), the record mean removed and zero-padded
-//   to the next power of two ≥ N.
+//   W_n(s) = Σ_k x̂_k Ψ(sω_k) e^{iω_k n δt} (inverse FFT), x̂ = FFT/M of the record with its mean
+//   removed and zero-padded to M, the next power of two ≥ N.
 // Frequency of a scale: f = ω0/(2π s), where ψ̂(sω) peaks; a sine of frequency f has its ridge
 // at this scale. Torrence & Compo's Fourier period λ = 4πs/(ω0 + √(2 + ω0²)) is 1.4 % shorter
 // than 1/f for ω0 = 6 and is reported as well.
@@ -16,7 +16,7 @@
 //    different records share one absolute scale. Stationary noise of one-sided PSD S(f) gives
 //    E[P] = S(f)·B(s), with the equivalent bandwidth B(s) = 1/(2√π s) = √π f/ω0 (≈ 0.295 f).
 //  * variance: Torrence & Compo eq. (6) normalisation Ψ = (2πs/δt)^½ π^{−¼} e^{−(sω−ω0)²/2},
-//    x̂ = FFT/N, P = |W|²/σ². White noise gives E[P] = 1 at every scale, so the map is relative
+//    P = |W|²/σ². White noise gives E[P] = 1 at every scale, so the map is relative
 //    to white noise of the record's own variance σ².
 // Cone of influence: the e-folding time of the edge effect at scale s is √2 s (T&C §3g); at a
 // time a distance d from the nearer record end, powers at frequencies below
