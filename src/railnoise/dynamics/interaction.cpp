@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "railnoise/core/error.hpp"
+#include "railnoise/dynamics/newmark.hpp"
 
 namespace railnoise::dynamics {
 
@@ -303,20 +304,8 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
   if (s.scheme == Scheme::Newmark) {
     // Average acceleration (beta = 1/4, gamma = 1/2): unconditionally stable, no numerical damping.
     const double a0 = 4.0 / (dt * dt), a1 = 2.0 / dt, a2 = 4.0 / dt;
-    using SpMat = Eigen::SparseMatrix<double>;
-    const SpMat Ms = T.mass().to_sparse(), Cs = T.damping().to_sparse();
-    const SpMat Keff = SpMat(T.stiffness().to_sparse() + a0 * Ms + a1 * Cs);
-    // Natural ordering keeps the band: the factor has no fill outside it.
-    Eigen::SimplicialLLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> chol(Keff);
-    if (chol.info() != Eigen::Success)
-      throw NumericalError("the track system matrix is not positive definite; check that every part "
-                           "of the track is supported");
-    const auto L = chol.matrixL();
-    const auto U = chol.matrixU();
-    auto solve_in_place = [&](VectorXd& x) {
-      L.solveInPlace(x);
-      U.solveInPlace(x);
-    };
+    NewmarkIntegrator track_step(T.stiffness(), T.mass(), T.damping(), fg, dt);
+    track_step.set_state(u, v, a);
     const Eigen::MatrixXd Gv = (V.K + a0 * V.M + a1 * V.C).inverse();
     const Eigen::MatrixXd VM = V.M, VC = V.C;
     // Columns of Keff^{-1} for the 4 DOFs of the element under each wheel (refreshed on change).
@@ -324,17 +313,12 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
     std::vector<int> H_element(nw, -1);
     std::vector<VectorXd> hN(nw, VectorXd::Zero(nt));
     Eigen::MatrixXd A(nw, nw);
-    VectorXd dstar(nw), col(nt), u_old(nt), z_old(nv), zr(nv);
+    VectorXd dstar(nw), col(nt), z_old(nv), zr(nv);
 
     for (std::size_t n = 0; n < s.steps; ++n) {
       const double t1 = (n + 1) * dt;
       // Predictor: response to everything but the contact forces of step n+1.
-      tmp.noalias() = a0 * u + a2 * v + a;
-      rhs.noalias() = Ms * tmp;
-      tmp.noalias() = a1 * u + v;
-      rhs.noalias() += Cs * tmp;
-      rhs += fg;
-      solve_in_place(rhs);  // rhs now holds u*
+      rhs = track_step.predict();  // u*
       zr.noalias() = a0 * z + a2 * zv + za;
       rv.noalias() = VM * zr;
       zr.noalias() = a1 * z + zv;
@@ -349,7 +333,7 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
           for (int q = 0; q < 4; ++q) {
             col.setZero();
             col(pts[w].dofs[q]) = 1.0;
-            solve_in_place(col);
+            track_step.solve_in_place(col);
             H[w].col(q) = col;
           }
           H_element[w] = pts[w].element;
@@ -381,11 +365,10 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
         rhs.noalias() += F(w) * hN[w];
         z.noalias() -= F(w) * Gv.col(V.wheel_dofs[w]);
       }
-      u_old = u;
-      u = rhs;
-      tmp.noalias() = a0 * (u - u_old) - a2 * v - a;  // a_{n+1}
-      v.noalias() += 0.5 * dt * (a + tmp);
-      a = tmp;
+      track_step.correct(rhs);
+      u = track_step.u();
+      v = track_step.v();
+      a = track_step.a();
       zr.noalias() = a0 * (z - z_old) - a2 * zv - za;
       zv.noalias() += 0.5 * dt * (za + zr);
       za = zr;
@@ -399,7 +382,8 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
     RAILNOISE_ASSERT(T.mass().is_diagonal(), "central difference needs the lumped mass matrix");
     const VectorXd minv = Eigen::Map<const VectorXd>(T.mass().diagonal().data(), nt).cwiseInverse();
     const VectorXd mvinv = V.M.diagonal().cwiseInverse();
-    VectorXd vh = VectorXd::Zero(nt), zvh = VectorXd::Zero(nv), force(nt);
+    VectorXd vh = VectorXd::Zero(nt), zvh = VectorXd::Zero(nv), force(nt), fv(nv);
+    const Eigen::SparseMatrix<double> Ks = T.stiffness().to_sparse(), Cs = T.damping().to_sparse();
     auto accelerations = [&](std::size_t n) {
       for (int w = 0; w < nw; ++w) {
         pts[w] = T.rail_point(m.trajectories[w].contact_x_m[n]);
@@ -408,9 +392,11 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
         delta_prev[w] = F(w) > 0 ? std::cbrt((F(w) / C_H) * (F(w) / C_H)) : 0.0;
       }
       force = fg;
-      T.stiffness().multiply(u.data(), force.data(), -1.0, 1.0);
-      T.damping().multiply(vh.data(), force.data(), -1.0, 1.0);
-      VectorXd fv = V.gravity - V.K * z - V.C * zvh;
+      force.noalias() -= Ks * u;
+      force.noalias() -= Cs * vh;
+      fv = V.gravity;
+      fv.noalias() -= V.K * z;
+      fv.noalias() -= V.C * zvh;
       for (int w = 0; w < nw; ++w) {
         for (int q = 0; q < 4; ++q) force(pts[w].dofs[q]) += pts[w].shape(q) * F(w);
         fv(V.wheel_dofs[w]) -= F(w);
