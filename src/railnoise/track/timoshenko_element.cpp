@@ -22,14 +22,15 @@ Eigen::Matrix4d timoshenko_stiffness(const BeamElementProperties& p, double L) {
 TimoshenkoElement::TimoshenkoElement(const BeamElementProperties& p, double length)
     : p_(p), L_(length) {
   RAILNOISE_ASSERT(length > 0 && p.EI > 0 && p.kGA > 0, "beam element properties");
-  // Homogeneous Timoshenko solution: w = c0 + c1 x + c2 x^2 + c3 x^3,
-  // theta = w' - 6 c3 EI / kGA (shear strain w' - theta = V / kGA is constant along the element).
+  // Homogeneous Timoshenko solution (no load inside): w = c0 + c1 x + c2 x^2 + c3 x^3. With
+  // M = EI theta' and V = kGA (w' - theta), equilibrium EI theta'' + kGA (w' - theta) = 0 and
+  // V' = 0 give theta = w' + 6 c3 EI / kGA (constant shear strain along the element).
   const double g = 6.0 * p.EI / p.kGA;
   Eigen::Matrix4d T;
   T << 1, 0, 0, 0,                         //
-      0, 1, 0, -g,                         //
+      0, 1, 0, g,                          //
       1, L_, L_ * L_, L_ * L_ * L_,        //
-      0, 1, 2 * L_, 3 * L_ * L_ - g;
+      0, 1, 2 * L_, 3 * L_ * L_ + g;
   coeff_ = T.inverse();
 }
 
@@ -40,7 +41,7 @@ Eigen::Vector4d TimoshenkoElement::deflection_shape(double a) const {
 
 Eigen::Vector4d TimoshenkoElement::rotation_shape(double a) const {
   const double g = 6.0 * p_.EI / p_.kGA;
-  const Eigen::RowVector4d mono(0, 1, 2 * a, 3 * a * a - g);
+  const Eigen::RowVector4d mono(0, 1, 2 * a, 3 * a * a + g);
   return (mono * coeff_).transpose();
 }
 
