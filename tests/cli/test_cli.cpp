@@ -1,0 +1,671 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The railnoise command line as a user meets it: case files with mistakes in them, --set
+// overrides, CSV inputs, and the files a successful run writes. Every bad input must exit with
+// code 2 and a message that names the file, the line, the dotted key, the value and the rule.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef RAILNOISE_BINARY
+#error "RAILNOISE_BINARY must give the path of the railnoise executable"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliResult {
+  int rc = -1;
+  std::string output;  // stdout, and stderr too unless asked for stdout alone
+};
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+CliResult run_cli(const std::vector<std::string>& args, bool stdout_only = false) {
+  std::string cmd = shell_quote(RAILNOISE_BINARY);
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  cmd += stdout_only ? " 2>/dev/null" : " 2>&1";
+  CliResult r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return r;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) out.push_back(l);
+  return out;
+}
+
+// 1-based line of the first line of text that contains needle; 0 if none.
+int line_of(const std::string& text, const std::string& needle) {
+  const auto ls = lines_of(text);
+  for (std::size_t i = 0; i < ls.size(); ++i)
+    if (ls[i].find(needle) != std::string::npos) return static_cast<int>(i + 1);
+  return 0;
+}
+
+std::string fmt_double(double x) {
+  std::ostringstream os;
+  os.precision(6);
+  os << std::scientific << x;
+  return os.str();
+}
+
+bool contains(const std::string& hay, const std::string& needle) {
+  return hay.find(needle) != std::string::npos;
+}
+
+// Replaces the one occurrence of from in text.
+std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const auto p = text.find(from);
+  EXPECT_NE(p, std::string::npos) << "test bug: \"" << from << "\" not in the base case";
+  if (p != std::string::npos) text.replace(p, from.size(), to);
+  return text;
+}
+
+// The diagnostic lines railnoise printed ("  <file>:<line>:<col>: ...").
+std::vector<std::string> diagnostics(const std::string& output) {
+  std::vector<std::string> out;
+  for (const auto& l : lines_of(output))
+    if (l.starts_with("  ")) out.push_back(l.substr(2));
+  return out;
+}
+
+// The diagnostic that starts with "<file>:<line>:"; "" if none.
+std::string diagnostic_at(const std::string& output, const fs::path& file, int line) {
+  const std::string prefix = file.string() + ":" + std::to_string(line) + ":";
+  for (const auto& d : diagnostics(output))
+    if (d.starts_with(prefix)) return d;
+  return "";
+}
+
+// A short, valid case: a wheel on a 60E1 ballasted track, 0.2 m at 150 km/h, up to 3 kHz.
+const std::string kBase = R"(name = "cli_test"
+description = "railnoise CLI test case"
+
+[run]
+speed = "150 km/h"
+start_position = "-0.1 m"
+travel_distance = "0.2 m"
+max_frequency = "3 kHz"
+
+[track]
+sleeper_spacing = "0.6 m"
+sleeper_offset = "0.3 m"
+
+[track.rail]
+section = "60E1"
+
+[track.support]
+pad_stiffness = "300 MN/m"
+pad_damping = "30000 N s/m"
+sleeper_mass = "162 kg"
+ballast_stiffness = "50 MN/m"
+ballast_damping = "50000 N s/m"
+
+[vehicle]
+model = "wheel"
+wheel_radius = "0.42 m"
+wheel_mass = "900 kg"
+sprung_mass = "9100 kg"
+primary_stiffness = "1.15 MN/m"
+primary_damping = "2500 N s/m"
+)";
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "railnoise_cli_XXXXXX").string();
+    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  fs::path write_case(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    write_text(p, text);
+    return p;
+  }
+
+  // Writes the case, runs `railnoise check` on it, expects exit code 2 and returns the output.
+  std::string check_fails(const fs::path& p, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> args{"check", p.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.rc, 2) << r.output;
+    EXPECT_TRUE(contains(r.output, "problem")) << r.output;
+    return r.output;
+  }
+
+  // Expects one diagnostic at file:line of the line holding `needle`, containing every fragment.
+  void expect_diagnostic(const std::string& output, const fs::path& file, const std::string& text,
+                         const std::string& needle, const std::vector<std::string>& fragments) {
+    const int line = line_of(text, needle);
+    ASSERT_GT(line, 0) << "test bug: \"" << needle << "\" not in the case";
+    const std::string d = diagnostic_at(output, file, line);
+    ASSERT_FALSE(d.empty()) << "no diagnostic at " << file.string() << ":" << line << " in:\n" << output;
+    for (const auto& f : fragments) EXPECT_TRUE(contains(d, f)) << "\"" << f << "\" missing in: " << d;
+  }
+
+  fs::path dir_;
+};
+
+// ---- the base case itself --------------------------------------------------------------------
+
+TEST_F(Cli, BaseCaseChecksOk) {
+  const auto p = write_case("base.toml", kBase);
+  const auto r = run_cli({"check", p.string()});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "cli_test: ok")) << r.output;
+}
+
+// ---- unknown keys ----------------------------------------------------------------------------
+
+TEST_F(Cli, UnknownKeySuggestsTheMisspelledKey) {
+  const std::string text = replace_once(kBase, "pad_stiffness = \"300 MN/m\"", "pad_stifness = \"300 MN/m\"");
+  const auto p = write_case("typo.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "pad_stifness",
+                    {"track.support.pad_stifness", "unknown key",
+                     "did you mean \"track.support.pad_stiffness\"?"});
+}
+
+TEST_F(Cli, KeyInTheWrongTableSuggestsItsFullKey) {
+  std::string text = replace_once(kBase, "pad_stiffness = \"300 MN/m\"\n", "");
+  text = replace_once(text, "sleeper_offset = \"0.3 m\"\n", "sleeper_offset = \"0.3 m\"\npad_stiffness = \"300 MN/m\"\n");
+  const auto p = write_case("wrong_table.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "pad_stiffness",
+                    {"track.pad_stiffness", "unknown key", "did you mean \"track.support.pad_stiffness\"?"});
+}
+
+// The message should show what the user wrote for the unknown key, as every other message does.
+TEST_F(Cli, UnknownKeyMessageShowsTheValue) {
+  const std::string text = replace_once(kBase, "pad_stiffness = \"300 MN/m\"", "pad_stifness = \"300 MN/m\"");
+  const auto p = write_case("typo_value.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "pad_stifness", {"track.support.pad_stifness", "\"300 MN/m\""});
+}
+
+// ---- wrong types -----------------------------------------------------------------------------
+
+TEST_F(Cli, StringWhereABoolIsExpected) {
+  const std::string text = kBase + "\n[track.joint]\nenabled = \"yes\"\n";
+  const auto p = write_case("bool.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "enabled = \"yes\"",
+                    {"track.joint.enabled = \"yes\"", "must be true or false"});
+}
+
+TEST_F(Cli, TableWhereANumberIsExpected) {
+  const std::string text = replace_once(kBase, "max_frequency = \"3 kHz\"", "max_frequency = { value = 3000 }");
+  const auto p = write_case("table.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "max_frequency", {"run.max_frequency", "value = 3000", "must be a number"});
+}
+
+// ---- units -----------------------------------------------------------------------------------
+
+TEST_F(Cli, ForceGivenForAStiffness) {
+  const std::string text = replace_once(kBase, "pad_stiffness = \"300 MN/m\"", "pad_stiffness = \"1300 MN\"");
+  const auto p = write_case("unit_stiffness.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "1300 MN",
+                    {"track.support.pad_stiffness = \"1300 MN\"", "expected a stiffness in N/m", "force"});
+}
+
+TEST_F(Cli, LengthGivenForASpeed) {
+  const std::string text = replace_once(kBase, "speed = \"150 km/h\"", "speed = \"100 km\"");
+  const auto p = write_case("unit_speed.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "100 km\"", {"run.speed = \"100 km\"", "expected a speed in m/s", "length"});
+}
+
+TEST_F(Cli, UnknownUnit) {
+  const std::string text = replace_once(kBase, "travel_distance = \"0.2 m\"", "travel_distance = \"6 furlongs\"");
+  const auto p = write_case("unit_unknown.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "furlongs",
+                    {"run.travel_distance = \"6 furlongs\"", "unknown unit \"furlongs\""});
+}
+
+TEST_F(Cli, UnitWithoutANumber) {
+  const std::string text = replace_once(kBase, "wheel_radius = \"0.42 m\"", "wheel_radius = \"mm\"");
+  const auto p = write_case("unit_no_number.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "wheel_radius", {"vehicle.wheel_radius = \"mm\"", "number"});
+}
+
+// ---- non-physical values ---------------------------------------------------------------------
+
+TEST_F(Cli, NegativeWheelMass) {
+  const std::string text = replace_once(kBase, "wheel_mass = \"900 kg\"", "wheel_mass = \"-600 kg\"");
+  const auto p = write_case("neg_mass.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "wheel_mass", {"vehicle.wheel_mass = \"-600 kg\"", "must be > 0"});
+}
+
+TEST_F(Cli, ZeroSprungMass) {
+  const std::string text = replace_once(kBase, "sprung_mass = \"9100 kg\"", "sprung_mass = 0");
+  const auto p = write_case("zero_mass.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "sprung_mass", {"vehicle.sprung_mass = 0", "must be > 0"});
+}
+
+TEST_F(Cli, ZeroPadStiffness) {
+  const std::string text = replace_once(kBase, "pad_stiffness = \"300 MN/m\"", "pad_stiffness = \"0 MN/m\"");
+  const auto p = write_case("zero_pad.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "pad_stiffness", {"track.support.pad_stiffness = \"0 MN/m\"", "must be > 0"});
+}
+
+TEST_F(Cli, NegativeGap) {
+  const std::string text = kBase + "\n[track.joint]\nenabled = true\nposition = \"0 m\"\ngap = \"-1 mm\"\n";
+  const auto p = write_case("neg_gap.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "gap = ", {"track.joint.gap = \"-1 mm\"", "must be >= 0"});
+}
+
+// ---- defects where no wheel can meet them ----------------------------------------------------
+
+TEST_F(Cli, JointOutsideTheTravelledStretch) {
+  const std::string text = kBase + "\n[track.joint]\nenabled = true\nposition = \"50 m\"\ngap = \"6 mm\"\n";
+  const auto p = write_case("joint_far.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "position = \"50 m\"",
+                    {"track.joint.position = \"50 m\"", "outside the stretch the wheels travel"});
+}
+
+TEST_F(Cli, FlatOnAWheelTheVehicleDoesNotHave) {
+  const std::string text =
+      kBase + "\n[[vehicle.flats]]\nwheel = 3\nshape = \"rounded\"\nlength = \"40 mm\"\n";
+  const auto p = write_case("flat_wheel3.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "wheel = 3",
+                    {"vehicle.flats[0].wheel = 3", "\"wheel\" has 1 wheel(s)"});
+}
+
+// A flat given by both length and depth: the message must point at the flat (its table, its
+// length or its depth line) and say what was given.
+TEST_F(Cli, FlatWithBothLengthAndDepth) {
+  const std::string text =
+      kBase + "\n[[vehicle.flats]]\nwheel = 1\nshape = \"rounded\"\nlength = \"40 mm\"\ndepth = \"0.5 mm\"\n";
+  const auto p = write_case("flat_both.toml", text);
+  const auto out = check_fails(p);
+  std::string d;
+  for (const char* needle : {"[[vehicle.flats]]", "length = \"40 mm\"", "depth = \"0.5 mm\""})
+    if (d.empty()) d = diagnostic_at(out, p, line_of(text, needle));
+  ASSERT_FALSE(d.empty()) << "no diagnostic with the line of the flat in:\n" << out;
+  EXPECT_TRUE(contains(d, "vehicle.flats[0]")) << d;
+  EXPECT_TRUE(contains(d, "exactly one of length or depth")) << d;
+  EXPECT_TRUE(contains(d, "40 mm") || contains(d, "0.5 mm")) << d;
+}
+
+// ---- time step -------------------------------------------------------------------------------
+
+TEST_F(Cli, UnstableCentralDifferenceStepIsRefusedWithTheLimit) {
+  auto with_step = [&](const std::string& step) {
+    return replace_once(kBase, "max_frequency = \"3 kHz\"\n",
+                        "max_frequency = \"3 kHz\"\nscheme = \"central_difference\"\ntime_step = " + step + "\n");
+  };
+  const std::string text = with_step("\"1 ms\"");
+  const auto p = write_case("unstable.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "time_step", {"run.time_step = \"1 ms\"", "stable limit"});
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(stable limit ([0-9.eE+-]+) s)"))) << out;
+  const double limit = std::stod(m[1].str());
+  EXPECT_GT(limit, 1e-8) << out;
+  EXPECT_LT(limit, 1e-3) << out;
+
+  // The limit is the real one: just below it passes, just above it is refused (run too).
+  const auto below = write_case("below.toml", with_step(fmt_double(0.98 * limit)));
+  const auto rb = run_cli({"check", below.string()});
+  EXPECT_EQ(rb.rc, 0) << rb.output;
+  const auto above = write_case("above.toml", with_step(fmt_double(1.02 * limit)));
+  const auto ra = run_cli({"run", above.string(), "--out", (dir_ / "above_out").string(), "--quiet"});
+  EXPECT_EQ(ra.rc, 2) << ra.output;
+  EXPECT_TRUE(contains(ra.output, "stable limit")) << ra.output;
+  EXPECT_FALSE(fs::exists(dir_ / "above_out" / "summary.json"));
+}
+
+// ---- several problems at once ----------------------------------------------------------------
+
+TEST_F(Cli, CheckReportsEveryProblemInOnePass) {
+  std::string text = kBase;
+  text = replace_once(text, "speed = \"150 km/h\"", "speed = \"100 km\"");                  // 1 unit
+  text = replace_once(text, "travel_distance = \"0.2 m\"", "travel_distance = \"6 furlongs\"");  // 2 unit
+  text = replace_once(text, "pad_stiffness = \"300 MN/m\"", "pad_stifness = \"300 MN/m\"");   // 3 unknown
+  text = replace_once(text, "sleeper_mass = \"162 kg\"", "sleeper_mass = \"-1 kg\"");         // 4 range
+  text = replace_once(text, "wheel_mass = \"900 kg\"", "wheel_mass = \"-600 kg\"");           // 5 range
+  text = replace_once(text, "sprung_mass = \"9100 kg\"", "sprung_mass = 0");                  // 6 range
+  text = replace_once(text, "model = \"wheel\"", "model = \"wagon\"");                        // 7 choice
+  text += "\n[track.joint]\nenabled = \"yes\"\n";                                             // 8 type
+  const auto p = write_case("many.toml", text);
+  const auto out = check_fails(p);
+  EXPECT_TRUE(contains(out, "8 problems in the input")) << out;
+  const auto ds = diagnostics(out);
+  EXPECT_EQ(ds.size(), 8u) << out;
+  for (const char* needle : {"100 km", "furlongs", "pad_stifness", "sleeper_mass", "wheel_mass",
+                             "sprung_mass", "wagon", "\"yes\""}) {
+    const int line = line_of(text, needle);
+    EXPECT_FALSE(diagnostic_at(out, p, line).empty()) << "nothing at line " << line << " (" << needle << "):\n" << out;
+  }
+}
+
+// ---- --set -----------------------------------------------------------------------------------
+
+TEST_F(Cli, SetOverrideIsParsedAndValidated) {
+  const auto p = write_case("set.toml", kBase);
+  const auto out = check_fails(p, {"--set", "run.speed=\"fast\""});
+  ASSERT_EQ(diagnostics(out).size(), 1u) << out;
+  const auto d = diagnostics(out)[0];
+  EXPECT_TRUE(contains(d, "run.speed = \"fast\"")) << d;
+  EXPECT_TRUE(contains(d, "number")) << d;
+
+  const auto out2 = check_fails(p, {"--set", "run.speed=\"100 km\""});
+  EXPECT_TRUE(contains(out2, "run.speed = \"100 km\"")) << out2;
+  EXPECT_TRUE(contains(out2, "expected a speed in m/s")) << out2;
+
+  const auto out3 = check_fails(p, {"--set", "vehicle.wheel_mass=-600"});
+  EXPECT_TRUE(contains(out3, "vehicle.wheel_mass = -600")) << out3;
+  EXPECT_TRUE(contains(out3, "must be > 0")) << out3;
+
+  const auto out4 = check_fails(p, {"--set", "run.sped=3"});
+  EXPECT_TRUE(contains(out4, "run.sped")) << out4;
+  EXPECT_TRUE(contains(out4, "did you mean \"run.speed\"?")) << out4;
+
+  const auto out5 = check_fails(p, {"--set", "run.speed"});
+  EXPECT_TRUE(contains(out5, "expected key=value")) << out5;
+}
+
+// A bad --set value is not in the case file: the message must say it came from --set, and
+// must not point into the case file.
+TEST_F(Cli, SetOverrideErrorsNameTheSetOption) {
+  const auto p = write_case("set_origin.toml", kBase);
+  const auto out = check_fails(p, {"--set", "run.speed=\"fast\""});
+  ASSERT_EQ(diagnostics(out).size(), 1u) << out;
+  const auto d = diagnostics(out)[0];
+  EXPECT_TRUE(d.starts_with("--set")) << d;
+  EXPECT_FALSE(d.starts_with(p.string())) << d;
+}
+
+// A malformed array index in --set is bad input (exit 2 naming the key), not an internal error.
+TEST_F(Cli, SetOverrideWithABadArrayIndex) {
+  const auto p = write_case("set_index.toml", kBase);
+  const auto r = run_cli({"check", p.string(), "--set", "vehicle.flats[abc].length=\"30 mm\""});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "vehicle.flats[abc].length")) << r.output;
+}
+
+TEST_F(Cli, SetOverrideWorksAndIsRecordedInTheResolvedCase) {
+  const auto p = write_case("set_ok.toml", kBase);
+  const fs::path out = dir_ / "set_out";
+  const auto r = run_cli({"run", p.string(), "--set", "run.speed=\"120 km/h\"", "--out", out.string(), "--quiet"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const std::string resolved = read_text(out / "case.resolved.toml");
+  bool in_run = false, found = false;
+  for (const auto& l : lines_of(resolved)) {
+    if (l.starts_with("[")) in_run = (l == "[run]");
+    if (in_run && l.starts_with("speed = ")) {
+      found = true;
+      EXPECT_NEAR(std::stod(l.substr(8)), 120.0 / 3.6, 1e-6) << l;
+      EXPECT_TRUE(contains(l, "33.333")) << l;
+    }
+  }
+  EXPECT_TRUE(found) << resolved;
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_NEAR(summary["run"]["speed_m_per_s"].get<double>(), 120.0 / 3.6, 1e-9);
+}
+
+// ---- extreme but well-formed values: bad input (exit 2), never a crash or a meaningless run ----
+
+TEST_F(Cli, HugeTravelDistanceIsRefusedNotACrash) {
+  const auto p = write_case("huge_travel.toml", kBase);
+  const auto out = check_fails(p, {"--set", "run.travel_distance=\"1e300 m\""});
+  EXPECT_TRUE(contains(out, "run.travel_distance")) << out;
+}
+
+TEST_F(Cli, RunShorterThanOneTimeStepIsRefused) {
+  // 0.2 m at 1e300 m/s is not one time step: the run would simulate nothing (0 steps).
+  const auto p = write_case("zero_steps.toml", kBase);
+  const auto out = check_fails(p, {"--set", "run.speed=\"1e300 m/s\""});
+  EXPECT_TRUE(contains(out, "run.speed") || contains(out, "run.travel_distance")) << out;
+}
+
+TEST_F(Cli, StepCountOverflowIsRefused) {
+  // 0.2 m at 1e-300 m/s needs more time steps than a 64-bit count holds.
+  const auto p = write_case("overflow_steps.toml", kBase);
+  const auto out = check_fails(p, {"--set", "run.speed=\"1e-300 m/s\""});
+  EXPECT_TRUE(contains(out, "run.speed") || contains(out, "run.travel_distance")) << out;
+}
+
+// ---- files -----------------------------------------------------------------------------------
+
+TEST_F(Cli, InvalidTomlReportsFileAndLine) {
+  const std::string text = replace_once(kBase, "[track.rail]", "[track.rail\n");
+  const auto p = write_case("syntax.toml", text);
+  const auto out = check_fails(p);
+  const int line = line_of(text, "[track.rail");
+  const auto d = diagnostic_at(out, p, line);
+  ASSERT_FALSE(d.empty()) << "no diagnostic at line " << line << ":\n" << out;
+  EXPECT_TRUE(contains(d, "not valid TOML")) << d;
+}
+
+TEST_F(Cli, MissingCaseFile) {
+  const fs::path p = dir_ / "no_such_case.toml";
+  for (const std::string cmd : {"check", "run", "frf"}) {
+    std::vector<std::string> args{cmd, p.string()};
+    if (cmd != "check") args.insert(args.end(), {"--out", (dir_ / "x").string()});
+    const auto rr = run_cli(args);
+    EXPECT_EQ(rr.rc, 2) << cmd << ": " << rr.output;
+    EXPECT_TRUE(contains(rr.output, p.string())) << cmd << ": " << rr.output;
+    EXPECT_TRUE(contains(rr.output, "no such case file")) << cmd << ": " << rr.output;
+  }
+}
+
+TEST_F(Cli, MissingCsvProfile) {
+  const std::string text = replace_once(kBase, "sleeper_offset = \"0.3 m\"\n",
+                                        "sleeper_offset = \"0.3 m\"\nroughness_csv = \"missing_roughness.csv\"\n");
+  const auto p = write_case("csv_missing.toml", text);
+  const auto out = check_fails(p);
+  EXPECT_TRUE(contains(out, (dir_ / "missing_roughness.csv").string())) << out;
+  EXPECT_TRUE(contains(out, "cannot open")) << out;
+  EXPECT_TRUE(contains(out, "track.roughness_csv")) << out;
+  const auto r = run_cli({"run", p.string(), "--out", (dir_ / "o").string(), "--quiet"});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "missing_roughness.csv")) << r.output;
+}
+
+TEST_F(Cli, CsvProfileWithANonNumericCell) {
+  const std::string csv = "x,z\n-1,0\n0,abc\n1,0\n";
+  write_text(dir_ / "bad_roughness.csv", csv);
+  const std::string text = replace_once(kBase, "sleeper_offset = \"0.3 m\"\n",
+                                        "sleeper_offset = \"0.3 m\"\nroughness_csv = \"bad_roughness.csv\"\n");
+  const auto p = write_case("csv_bad.toml", text);
+  const auto out = check_fails(p);
+  const fs::path csv_path = dir_ / "bad_roughness.csv";
+  const auto d = diagnostic_at(out, csv_path, line_of(csv, "abc"));
+  ASSERT_FALSE(d.empty()) << "no diagnostic at " << csv_path << ":" << line_of(csv, "abc") << ":\n" << out;
+  EXPECT_TRUE(contains(d, "abc")) << d;
+  EXPECT_TRUE(contains(d, "not a finite number")) << d;
+  EXPECT_TRUE(contains(d, "track.roughness_csv")) << d;
+}
+
+// ---- cases -----------------------------------------------------------------------------------
+
+TEST_F(Cli, CasesListsTheBundledCasesWithDescriptions) {
+  const auto r = run_cli({"cases"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  for (const char* name : {"insulated_joint_100kmh", "wheel_flat_150kmh"}) {
+    // The description shown is the one in the case file.
+    const std::string file = read_text(fs::path("cases") / (std::string(name) + ".toml"));
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(file, m, std::regex("description = \"([^\"]*)\""))) << name;
+    bool found = false;
+    for (const auto& l : lines_of(r.output))
+      if (l.starts_with(std::string(name) + " ")) {
+        found = true;
+        EXPECT_TRUE(contains(l, m[1].str())) << l;
+      }
+    EXPECT_TRUE(found) << name << " not listed:\n" << r.output;
+  }
+  EXPECT_FALSE(contains(r.output, "does not load")) << r.output;
+}
+
+// ---- a successful run ------------------------------------------------------------------------
+
+TEST_F(Cli, ShortRunWritesItsResults) {
+  const fs::path out = dir_ / "flat_run";
+  const auto r = run_cli({"run", "cases/wheel_flat_150kmh.toml", "--set", "run.travel_distance=\"0.2 m\"",
+                          "--set", "run.max_frequency=\"3 kHz\"", "--out", out.string()});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  ASSERT_TRUE(fs::exists(out / "case.resolved.toml")) << r.output;
+  ASSERT_TRUE(fs::exists(out / "summary.json")) << r.output;
+  ASSERT_TRUE(fs::exists(out / "time_history.csv")) << r.output;
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_FALSE(e.path().string().ends_with(".partial")) << e.path();
+
+  const auto s = nlohmann::json::parse(read_text(out / "summary.json"));
+  ASSERT_TRUE(s.contains("wheels") && s["wheels"].is_array() && !s["wheels"].empty()) << s.dump(2);
+  const auto& w = s["wheels"][0];
+  for (const char* k : {"static_contact_force_N", "peak_contact_force_N", "min_contact_force_N",
+                        "contact_loss_duration_s", "x_at_peak_m"}) {
+    ASSERT_TRUE(w.contains(k) && w[k].is_number()) << k << " in " << w.dump(2);
+    EXPECT_TRUE(std::isfinite(w[k].get<double>())) << k;
+  }
+  const auto& run = s["run"];
+  for (const char* k : {"dt_s", "steps", "simulated_time_s", "wall_time_s", "max_frequency_Hz"}) {
+    ASSERT_TRUE(run.contains(k) && run[k].is_number()) << k << " in " << run.dump(2);
+    EXPECT_TRUE(std::isfinite(run[k].get<double>())) << k;
+  }
+  // Independent check: the static wheel load is the weight of wheel and sprung mass (900 + 9100 kg).
+  const double static_expected = (900.0 + 9100.0) * 9.81;
+  EXPECT_NEAR(w["static_contact_force_N"].get<double>(), static_expected, 1e-6 * static_expected);
+  EXPECT_GE(w["peak_contact_force_N"].get<double>(), w["static_contact_force_N"].get<double>() * (1 - 1e-9));
+  EXPECT_LE(w["min_contact_force_N"].get<double>(), w["peak_contact_force_N"].get<double>());
+  EXPECT_GE(w["contact_loss_duration_s"].get<double>(), 0.0);
+  const double x0 = -1.5, x1 = x0 + 0.2;
+  EXPECT_GE(w["x_at_peak_m"].get<double>(), x0 - 1e-9);
+  EXPECT_LE(w["x_at_peak_m"].get<double>(), x1 + 1e-9);
+  EXPECT_DOUBLE_EQ(run["max_frequency_Hz"].get<double>(), 3000.0);
+  const double dt = run["dt_s"].get<double>();
+  const auto steps = run["steps"].get<std::size_t>();
+  const double v = 150.0 / 3.6;
+  EXPECT_GT(dt, 0.0);
+  EXPECT_LE(dt, 1.0 / (20 * 3000.0) * (1 + 1e-12));
+  EXPECT_EQ(steps, static_cast<std::size_t>(std::ceil(0.2 / (v * dt) - 1e-9)));
+  EXPECT_NEAR(run["simulated_time_s"].get<double>(), steps * dt, 1e-9);
+  EXPECT_GE(run["wall_time_s"].get<double>(), 0.0);
+
+  const std::string th = read_text(out / "time_history.csv");
+  std::string header;
+  std::size_t rows = 0;
+  for (const auto& l : lines_of(th)) {
+    if (l.empty() || l[0] == '#') continue;
+    if (header.empty()) {
+      header = l;
+      continue;
+    }
+    ++rows;
+    EXPECT_FALSE(contains(l, "nan") || contains(l, "inf")) << l;
+  }
+  std::vector<std::string> cols;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  for (const char* c : {"t_s", "x_contact_m[wheel1]", "contact_force_N[wheel1]",
+                        "displacement_m[rail_mid_span]", "velocity_m_per_s[rail_mid_span]",
+                        "acceleration_m_per_s2[rail_mid_span]"})
+    EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c << " not in: " << header;
+  EXPECT_EQ(cols.front(), "t_s") << header;
+  EXPECT_GE(rows, steps / 2) << "time history has " << rows << " rows for " << steps << " steps";
+
+  const std::string resolved = read_text(out / "case.resolved.toml");
+  EXPECT_TRUE(contains(resolved, "travel_distance = 0.2")) << resolved;
+  EXPECT_TRUE(contains(resolved, "max_frequency = 3000")) << resolved;
+}
+
+// ---- frf -------------------------------------------------------------------------------------
+
+TEST_F(Cli, FrfWritesReceptanceAndInertance) {
+  const fs::path out = dir_ / "frf";
+  const auto r = run_cli({"frf", "cases/insulated_joint_100kmh.toml", "--out", out.string(), "--set",
+                          "frf.f_max=\"1 kHz\""});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const auto ls = lines_of(read_text(out / "frf.csv"));
+  ASSERT_GT(ls.size(), 2u);
+  EXPECT_EQ(ls[0], "f_Hz,point,receptance_abs_m_per_N,receptance_phase_rad,inertance_abs_m_per_s2_per_N");
+  std::size_t rows = 0;
+  double f_max = 0;
+  for (std::size_t i = 1; i < ls.size(); ++i) {
+    if (ls[i].empty()) continue;
+    std::vector<std::string> c;
+    std::stringstream ss(ls[i]);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+    ASSERT_EQ(c.size(), 5u) << ls[i];
+    const double f = std::stod(c[0]), rec = std::stod(c[2]), phase = std::stod(c[3]), in = std::stod(c[4]);
+    ASSERT_TRUE(std::isfinite(f) && std::isfinite(rec) && std::isfinite(phase) && std::isfinite(in)) << ls[i];
+    EXPECT_GT(rec, 0.0) << ls[i];
+    const double w = 2 * std::numbers::pi * f;
+    EXPECT_NEAR(in, w * w * rec, 1e-6 * w * w * rec) << ls[i];
+    f_max = std::max(f_max, f);
+    ++rows;
+  }
+  EXPECT_GT(rows, 10u);
+  EXPECT_LE(f_max, 1000.0 + 1e-9);
+  EXPECT_GE(f_max, 900.0);
+}
+
+// ---- docs ------------------------------------------------------------------------------------
+
+TEST_F(Cli, CaseFormatDocIsCurrent) {
+  const auto r = run_cli({"case-format"}, /*stdout_only=*/true);
+  ASSERT_EQ(r.rc, 0);
+  ASSERT_TRUE(fs::exists("docs/case-format.md")) << "run: ./build/railnoise case-format > docs/case-format.md";
+  EXPECT_EQ(r.output, read_text("docs/case-format.md"))
+      << "docs/case-format.md is out of date: ./build/railnoise case-format > docs/case-format.md";
+}
+
+}  // namespace
