@@ -6,10 +6,10 @@ namespace railnoise::config {
 using namespace railnoise::units;
 
 void RunOptions::visit(FieldVisitor& v) {
-  v.quantity("speed", speed_m_per_s, kSpeed, positive(), "vehicle speed (constant)");
+  v.quantity("speed", speed_m_per_s, kSpeed, in_range(0, 150, false, true), "vehicle speed (constant)");
   v.quantity("start_position", start_position_m, kLength, any_value(),
              "x of the first wheel at t = 0; the track centre (and joint) is at x = 0");
-  v.quantity("travel_distance", travel_distance_m, kLength, positive(),
+  v.quantity("travel_distance", travel_distance_m, kLength, in_range(0, 1000, false, true),
              "distance rolled during the run; simulated time = travel_distance / speed");
   v.quantity("max_frequency", max_frequency_Hz, kFrequency, positive(),
              "highest frequency the run resolves: sets the element length and the time step");
@@ -105,7 +105,7 @@ void JointOptions::visit(FieldVisitor& v) {
 
 void TrackOptions::visit(FieldVisitor& v) {
   visit_table(v, "rail", rail, "rail section and material");
-  v.quantity("sleeper_spacing", sleeper_spacing_m, kLength, positive(), "sleeper spacing");
+  v.quantity("sleeper_spacing", sleeper_spacing_m, kLength, in_range(0.1, 10), "sleeper spacing");
   v.quantity("sleeper_offset", sleeper_offset_m, kLength, any_value(), "x of sleeper k = 0");
   v.optional_quantity("element_length", element_length_m, kLength, positive(),
                       "rail element length; auto = bending wavelength at max_frequency divided by "

@@ -56,6 +56,8 @@ class Reader final : public FieldVisitor {
 
   // All dotted keys the schema knows (filled as we go), for "did you mean".
   std::vector<std::string> known_keys;
+  // Keys set on the command line: their messages name "--set", not the case file.
+  std::set<std::string> overridden;
 
   void quantity(const char* key, double& value, units::Dimension dim, Rule rule,
                 const char*) override {
@@ -226,8 +228,11 @@ class Reader final : public FieldVisitor {
     const toml::node* n = f.table->get(key);
     if (n) {
       const auto& src = n->source();
-      sources_[dotted] = SourceLocation{location_file(*n), static_cast<int>(src.begin.line),
-                                        static_cast<int>(src.begin.column), node_text(*n)};
+      if (overridden.count(dotted))
+        sources_[dotted] = SourceLocation{"--set", 0, 0, node_text(*n)};
+      else
+        sources_[dotted] = SourceLocation{location_file(*n), static_cast<int>(src.begin.line),
+                                          static_cast<int>(src.begin.column), node_text(*n)};
     }
     return n;
   }
@@ -279,9 +284,13 @@ class Reader final : public FieldVisitor {
 
   void report(const toml::node& n, const char* key, const std::string& rule) {
     const auto& src = n.source();
+    const std::string dotted = join_key(frames_.back().path, key);
+    if (overridden.count(dotted)) {
+      problems_.push_back(Diagnostic{"--set", 0, 0, dotted, node_text(n), rule});
+      return;
+    }
     problems_.push_back(Diagnostic{location_file(n), static_cast<int>(src.begin.line),
-                                   static_cast<int>(src.begin.column),
-                                   join_key(frames_.back().path, key), node_text(n), rule});
+                                   static_cast<int>(src.begin.column), dotted, node_text(n), rule});
   }
 
   void pop_frame() {
@@ -309,7 +318,7 @@ class Reader final : public FieldVisitor {
       }
       const auto& src = k.source();
       problems_.push_back(Diagnostic{location_file(node), static_cast<int>(src.begin.line),
-                                     static_cast<int>(src.begin.column), dotted, "",
+                                     static_cast<int>(src.begin.column), dotted, node_text(node),
                                      "unknown key" + hint});
     }
   }
@@ -322,7 +331,8 @@ class Reader final : public FieldVisitor {
 };
 
 // Applies "a.b[0].c=value" onto the TOML tree.
-void apply_override(toml::table& root, const std::string& text, std::vector<Diagnostic>& problems) {
+void apply_override(toml::table& root, const std::string& text, std::vector<Diagnostic>& problems,
+                    std::set<std::string>& overridden) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
     problems.push_back(Diagnostic{"--set", 0, 0, "", text, "expected key=value, e.g. run.speed=\"120 km/h\""});
@@ -340,12 +350,15 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
 
   // Value: a TOML literal if it parses as one (number, bool, array, quoted string), else a string.
   toml::table parsed;
-  bool literal = false;
   try {
     parsed = toml::parse("v = " + value, std::string_view("--set"));
-    literal = parsed.contains("v");
   } catch (const toml::parse_error&) {
-    literal = false;
+    std::string esc;
+    for (char ch : value) {
+      if (ch == '"' || ch == '\\') esc += '\\';
+      esc += ch;
+    }
+    parsed = toml::parse("v = \"" + esc + "\"", std::string_view("--set"));
   }
 
   // Walk the dotted path, with optional [index] for arrays of tables.
@@ -357,7 +370,17 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
     std::string seg = parts[i];
     std::optional<std::size_t> index;
     if (auto lb = seg.find('['); lb != std::string::npos && seg.back() == ']') {
-      index = std::stoul(seg.substr(lb + 1, seg.size() - lb - 2));
+      const std::string digits = seg.substr(lb + 1, seg.size() - lb - 2);
+      std::size_t idx = 0;
+      const bool ok = !digits.empty() && digits.size() <= 4 &&
+                      digits.find_first_not_of("0123456789") == std::string::npos;
+      if (ok) idx = std::stoul(digits);
+      if (!ok || idx > 1000) {
+        problems.push_back(Diagnostic{"--set", 0, 0, key, value,
+                                      fmt::format("\"{}\" is not an array index (0 .. 1000)", digits)});
+        return;
+      }
+      index = idx;
       seg = seg.substr(0, lb);
     }
     if (!t->contains(seg)) {
@@ -380,11 +403,8 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
     }
     t = next->as_table();
   }
-  if (literal) {
-    t->insert_or_assign(parts.back(), *parsed.get("v"));
-  } else {
-    t->insert_or_assign(parts.back(), value);
-  }
+  t->insert_or_assign(parts.back(), *parsed.get("v"));
+  overridden.insert(key);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -592,8 +612,10 @@ ReadResult try_read_case_text(const std::string& toml_text, const std::string& f
                                     fmt::format("not valid TOML: {}", e.description())});
     return r;
   }
-  for (const auto& o : overrides) apply_override(root, o, r.problems);
+  std::set<std::string> overridden;
+  for (const auto& o : overrides) apply_override(root, o, r.problems, overridden);
   Reader reader(root, file, r.c.sources, r.problems);
+  reader.overridden = overridden;
   r.c.visit(reader);
   reader.finish();
   return r;

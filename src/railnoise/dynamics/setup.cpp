@@ -108,8 +108,14 @@ std::vector<Diagnostic> validate_case(const Case& c) {
     if (f.wheel > n_wheels)
       p.push_back(at_key(c, key + ".wheel",
                          fmt::format("vehicle model \"{}\" has {} wheel(s)", c.vehicle.model, n_wheels)));
-    if (f.length_m.has_value() == f.depth_m.has_value())
-      p.push_back(at_key(c, key, "give exactly one of length or depth"));
+    if (f.length_m.has_value() == f.depth_m.has_value()) {
+      const bool both = f.length_m.has_value();
+      const auto loc = c.locate(key + (both ? ".depth" : ".shape"));
+      p.push_back(Diagnostic{loc.file.empty() ? c.source_file : loc.file, loc.line, loc.column, key,
+                             both ? fmt::format("length = {}, depth = {}", c.locate(key + ".length").text, loc.text)
+                                  : std::string("neither length nor depth"),
+                             "give exactly one of length or depth"});
+    }
     const double R = c.vehicle.wheel_radius_m;
     if (f.length_m && *f.length_m >= 2 * R)
       p.push_back(at_key(c, key + ".length", "must be shorter than the wheel diameter"));
@@ -131,6 +137,17 @@ std::vector<Diagnostic> validate_case(const Case& c) {
     if (pr.type == "rail" && j.enabled && std::abs(pr.x_m - j.position_m) < 0.5 * j.gap_m)
       p.push_back(at_key(c, key + ".x", "lies in the joint gap (there is no rail there)"));
   }
+  // Sizes a run can have on this kind of machine.
+  const double dt_guess = c.run.time_step_s.value_or(1.0 / (20.0 * c.run.max_frequency_Hz));
+  const double steps = c.run.travel_distance_m / (c.run.speed_m_per_s * dt_guess);
+  if (steps < 1.0)
+    p.push_back(at_key(c, "run.travel_distance", fmt::format("is shorter than one time step at this speed "
+                                                            "({:.3g} m): nothing would be simulated",
+                                                            c.run.speed_m_per_s * dt_guess)));
+  if (steps > 2e7)
+    p.push_back(at_key(c, "run.travel_distance",
+                       fmt::format("needs {:.3g} time steps (more than 2e7): shorten the travel, raise "
+                                   "the speed or lower max_frequency", steps)));
   if (c.frf.f_max_Hz <= c.frf.f_min_Hz) p.push_back(at_key(c, "frf.f_max", "must be above frf.f_min"));
   // Files that must exist.
   for (auto [key, file] : {std::pair{"track.roughness_csv", c.track.roughness_csv},
