@@ -9,6 +9,7 @@
 
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/core/error.hpp"
+#include "railnoise/output/spectra.hpp"
 
 namespace railnoise::output {
 
@@ -72,6 +73,7 @@ nlohmann::json run_summary(const dynamics::PreparedRun& pr, const dynamics::Inte
       {"note", "Valid up to max_frequency: the time step gives >= 20 steps per period there, the mesh the "
                "stated elements per bending wavelength. The rail is vertical-only; wheels are rigid."},
       {"max_frequency_Hz", pr.resolved.run.max_frequency_Hz}};
+  j["spectra"] = spectra_json(pr, r);
   j["warnings"] = pr.warnings;
   return j;
 }
@@ -125,6 +127,7 @@ void write_run_results(const std::string& dir, const dynamics::PreparedRun& pr,
                        const dynamics::InteractionResult& r) {
   write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(pr.resolved));
   write_file_atomic(dir + "/time_history.csv", time_history_csv(pr, r));
+  write_file_atomic(dir + "/spectra.csv", spectra_csv(pr, r));
   write_file_atomic(dir + "/summary.json", run_summary(pr, r).dump(2) + "\n");
 }
 

@@ -21,7 +21,7 @@ nlohmann::json run_summary(const dynamics::PreparedRun& pr, const dynamics::Inte
 std::string time_history_csv(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
 std::string frf_csv(const dynamics::FrfResult& r);
 
-// Writes case.resolved.toml, summary.json and time_history.csv into dir.
+// Writes case.resolved.toml, summary.json, time_history.csv and spectra.csv into dir.
 void write_run_results(const std::string& dir, const dynamics::PreparedRun& pr,
                        const dynamics::InteractionResult& r);
 void write_frf_results(const std::string& dir, const dynamics::FrfResult& r);
