@@ -12,8 +12,21 @@
 
 namespace railnoise {
 
+namespace {
+// The BLAS calls here are small; OpenBLAS worker threads would only spin (and on a 2-core machine
+// take the core from the time loop).
+void use_one_blas_thread() {
+  static const bool once = [] {
+    openblas_set_num_threads(1);
+    return true;
+  }();
+  (void)once;
+}
+}  // namespace
+
 SymmetricBandMatrix::SymmetricBandMatrix(int n, int half_bandwidth)
     : n_(n), kd_(half_bandwidth), ab_(static_cast<std::size_t>(half_bandwidth + 1) * n, 0.0) {
+  use_one_blas_thread();
   RAILNOISE_ASSERT(n > 0 && half_bandwidth >= 0, "band matrix shape");
 }
 
@@ -74,6 +87,36 @@ Eigen::SparseMatrix<double> SymmetricBandMatrix::to_sparse() const {
   S.setFromTriplets(t.begin(), t.end());
   S.makeCompressed();
   return S;
+}
+
+DiagonalBandOperator::DiagonalBandOperator(const SymmetricBandMatrix& A)
+    : n_(A.size()), kd_(A.half_bandwidth()) {
+  for (int d = -kd_; d <= kd_; ++d) {
+    std::vector<double> diag(n_, 0.0);
+    bool nonzero = (d == 0);
+    for (int i = 0; i < n_; ++i)
+      if (i + d >= 0 && i + d < n_) {
+        diag[i] = A(i, i + d);
+        nonzero |= diag[i] != 0.0;
+      }
+    if (!nonzero) continue;
+    offsets_.push_back(d);
+    diagonals_.insert(diagonals_.end(), diag.begin(), diag.end());
+  }
+  x_padded_.assign(n_ + 2 * kd_, 0.0);
+}
+
+void DiagonalBandOperator::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y, double alpha,
+                                 double beta) const {
+  std::copy(x.data(), x.data() + n_, x_padded_.begin() + kd_);
+  if (beta == 0.0) y.setZero();
+  else if (beta != 1.0) y *= beta;
+  double* __restrict yy = y.data();
+  for (std::size_t k = 0; k < offsets_.size(); ++k) {
+    const double* __restrict g = diagonals_.data() + k * n_;
+    const double* __restrict xs = x_padded_.data() + kd_ + offsets_[k];
+    for (int i = 0; i < n_; ++i) yy[i] += alpha * g[i] * xs[i];
+  }
 }
 
 BandCholesky::BandCholesky(const SymmetricBandMatrix& A)

@@ -45,6 +45,23 @@ class SymmetricBandMatrix {
   std::vector<double> ab_;  // AB(kd+1, n): AB(i - j, j) = A(i, j), j <= i <= j + kd
 };
 
+// y = A x for a band matrix stored by diagonals, each padded to full length, with the non-zero
+// diagonals only: one pass over y, vectorised across rows, no index gathers (BLAS dsbmv calls a
+// kernel per column, which for half-bandwidths of 3..8 costs more than the arithmetic).
+class DiagonalBandOperator {
+ public:
+  DiagonalBandOperator() = default;
+  explicit DiagonalBandOperator(const SymmetricBandMatrix& A);
+  // y = beta y + alpha A x
+  void apply(const Eigen::VectorXd& x, Eigen::VectorXd& y, double alpha = 1.0, double beta = 0.0) const;
+
+ private:
+  int n_ = 0, kd_ = 0;
+  std::vector<int> offsets_;        // column offset j - i of each stored diagonal, in [-kd, kd]
+  std::vector<double> diagonals_;   // diagonal k: diagonals_[k n + i] = A(i, i + offsets_[k]), 0 outside
+  mutable std::vector<double> x_padded_;  // x with kd zeros on both sides
+};
+
 // Cholesky factor of a symmetric positive definite band matrix, factored once, solved many times.
 class BandCholesky {
  public:

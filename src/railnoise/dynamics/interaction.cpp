@@ -256,6 +256,10 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
   VectorXd rhs(nt), tmp(nt), rv(nv);
   const VectorXd fg = Eigen::Map<const VectorXd>(T.gravity_load().data(), nt);
 
+  // Track velocity = v_base + v_c * a (Newmark: v itself; central difference: the half-step
+  // velocity plus dt/2 times the acceleration, evaluated only where it is recorded).
+  const VectorXd* v_base = &v;
+  double v_c = 0.0;
   auto record = [&](std::size_t n, double t) {
     if (n % s.record_every != 0) return;
     res.t_s.push_back(t);
@@ -271,12 +275,13 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
       h.wheel.v.push_back(zv(wd));
       h.wheel.a.push_back(za(wd));
       h.rail.u.push_back(dot4(p, u.data()) + p.local_compliance * F(w));
-      h.rail.v.push_back(dot4(p, v.data()));
+      h.rail.v.push_back(dot4(p, v_base->data()) + v_c * dot4(p, a.data()));
       h.rail.a.push_back(dot4(p, a.data()));
     }
     for (std::size_t k = 0; k < m.probes.size(); ++k) {
       res.probes[k].u.push_back(probes.value(m, k, u.data(), z.data()));
-      res.probes[k].v.push_back(probes.value(m, k, v.data(), zv.data()));
+      res.probes[k].v.push_back(probes.value(m, k, v_base->data(), zv.data()) +
+                                (m.probes[k].kind == Probe::Kind::Wheel ? 0.0 : v_c * probes.value(m, k, a.data(), za.data())));
       res.probes[k].a.push_back(probes.value(m, k, a.data(), za.data()));
     }
   };
@@ -383,7 +388,7 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
     const VectorXd minv = Eigen::Map<const VectorXd>(T.mass().diagonal().data(), nt).cwiseInverse();
     const VectorXd mvinv = V.M.diagonal().cwiseInverse();
     VectorXd vh = VectorXd::Zero(nt), zvh = VectorXd::Zero(nv), force(nt), fv(nv);
-    const Eigen::SparseMatrix<double> Ks = T.stiffness().to_sparse(), Cs = T.damping().to_sparse();
+    const DiagonalBandOperator Ks(T.stiffness()), Cs(T.damping());
     auto accelerations = [&](std::size_t n) {
       for (int w = 0; w < nw; ++w) {
         pts[w] = T.rail_point(m.trajectories[w].contact_x_m[n]);
@@ -392,8 +397,8 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
         delta_prev[w] = F(w) > 0 ? std::cbrt((F(w) / C_H) * (F(w) / C_H)) : 0.0;
       }
       force = fg;
-      force.noalias() -= Ks * u;
-      force.noalias() -= Cs * vh;
+      Ks.apply(u, force, -1.0, 1.0);
+      Cs.apply(vh, force, -1.0, 1.0);
       fv = V.gravity;
       fv.noalias() -= V.K * z;
       fv.noalias() -= V.C * zvh;
@@ -405,14 +410,15 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
       za = mvinv.cwiseProduct(fv);
     };
     accelerations(0);
+    v_base = &vh;
+    v_c = 0.5 * dt;
     for (std::size_t n = 0; n < s.steps; ++n) {
-      vh += dt * a;
+      vh.noalias() += dt * a;
       zvh += dt * za;
-      u += dt * vh;
+      u.noalias() += dt * vh;
       z += dt * zvh;
       const double t1 = (n + 1) * dt;
       accelerations(n + 1);
-      v = vh + 0.5 * dt * a;
       zv = zvh + 0.5 * dt * za;
       if (!std::isfinite(u(0)) || !std::isfinite(z(0)))
         throw NumericalError(fmt::format("central difference diverged at t = {:.6f} s: the time "

@@ -8,10 +8,10 @@ namespace railnoise::dynamics {
 NewmarkIntegrator::NewmarkIntegrator(const SymmetricBandMatrix& K, const SymmetricBandMatrix& M,
                                      const SymmetricBandMatrix& C, Eigen::VectorXd constant_load,
                                      double dt)
-    : dt_(dt), a0_(4.0 / (dt * dt)), a1_(2.0 / dt), a2_(4.0 / dt), M_(M.to_sparse()), C_(C.to_sparse()),
+    : dt_(dt), a0_(4.0 / (dt * dt)), a1_(2.0 / dt), a2_(4.0 / dt), M_(M), C_(C),
       f_(std::move(constant_load)) {
   const int n = K.size();
-  const SpMat Keff = SpMat(K.to_sparse() + a0_ * M_ + a1_ * C_);
+  const SpMat Keff = SpMat(K.to_sparse() + a0_ * M.to_sparse() + a1_ * C.to_sparse());
   // Natural ordering keeps the band: the factor has no fill outside it.
   chol_.compute(Keff);
   if (chol_.info() != Eigen::Success)
@@ -29,9 +29,9 @@ void NewmarkIntegrator::set_state(const Eigen::VectorXd& u, const Eigen::VectorX
 
 const Eigen::VectorXd& NewmarkIntegrator::predict() {
   tmp_.noalias() = a0_ * u_ + a2_ * v_ + a_;
-  predicted_.noalias() = M_ * tmp_;
+  M_.apply(tmp_, predicted_);
   tmp_.noalias() = a1_ * u_ + v_;
-  predicted_.noalias() += C_ * tmp_;
+  C_.apply(tmp_, predicted_, 1.0, 1.0);
   predicted_ += f_;
   solve_in_place(predicted_);
   return predicted_;

@@ -35,7 +35,7 @@ class NewmarkIntegrator {
  private:
   using SpMat = Eigen::SparseMatrix<double>;
   double dt_, a0_, a1_, a2_;
-  SpMat M_, C_;
+  DiagonalBandOperator M_, C_;
   Eigen::SimplicialLLT<SpMat, Eigen::Lower, Eigen::NaturalOrdering<int>> chol_;
   Eigen::VectorXd f_, u_, v_, a_, predicted_, tmp_;
 };
