@@ -5,13 +5,16 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "railnoise/analysis/analyze.hpp"
 #include "railnoise/config/case_io.hpp"
+#include "railnoise/config/units.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/dynamics/frf.hpp"
 #include "railnoise/dynamics/interaction.hpp"
@@ -89,7 +92,7 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
     fmt::print("{}: static {:.1f} kN, peak {:.1f} kN at x = {:.4f} m, min {:.1f} kN, contact lost {:.2f} ms\n",
                w.name, w.static_force_N / 1e3, w.peak_force_N / 1e3, w.x_at_peak_m, w.min_force_N / 1e3,
                1e3 * w.contact_loss_s);
-  fmt::print("results in {}/ (summary.json, time_history.csv, case.resolved.toml); solver {:.2f} s, total {:.2f} s\n",
+  fmt::print("results in {}/ (summary.json, time_history.csv, spectra.csv, case.resolved.toml); solver {:.2f} s, total {:.2f} s\n",
              dir, result.wall_time_s, total);
   return 0;
 }
@@ -146,6 +149,64 @@ int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets)
   return 2;
 }
 
+struct AnalyzeArgs {
+  std::string input, out, quantity, bands = "third-octave", weighting = "Z", lowpass, method = "fft";
+  std::vector<std::string> columns;
+  bool wavelet = false;
+  double calibration = 1.0;
+};
+
+int cmd_analyze(const AnalyzeArgs& args) {
+  auto bad = [&](const std::string& key, const std::string& value, const std::string& rule) {
+    throw InputError(Diagnostic{"", 0, 0, key, value, rule});
+  };
+  analysis::AnalyzeOptions o;
+  o.columns = args.columns;
+  if (!args.quantity.empty()) {
+    o.quantity = analysis::parse_quantity(args.quantity);
+    if (!o.quantity) bad("--quantity", args.quantity, "must be acceleration, velocity, pressure or force");
+  }
+  if (args.bands == "third-octave") o.bands = signal::BandKind::third_octave;
+  else if (args.bands == "octave") o.bands = signal::BandKind::octave;
+  else bad("--bands", args.bands, "must be third-octave or octave");
+  if (args.weighting == "A" || args.weighting == "a") o.weighting = signal::Weighting::A;
+  else if (args.weighting == "C" || args.weighting == "c") o.weighting = signal::Weighting::C;
+  else if (args.weighting == "Z" || args.weighting == "z") o.weighting = signal::Weighting::Z;
+  else bad("--weighting", args.weighting, "must be A, C or Z");
+  if (args.method == "fft") o.method = output::BandMethod::fft;
+  else if (args.method == "filter-bank") o.method = output::BandMethod::filter_bank;
+  else bad("--method", args.method, "must be fft or filter-bank");
+  if (!args.lowpass.empty()) {
+    std::string err;
+    const auto f = units::parse_as(args.lowpass, units::kFrequency, &err);
+    if (!f) bad("--lowpass", args.lowpass, err);
+    if (!(*f > 0)) bad("--lowpass", args.lowpass, "must be > 0 Hz");
+    o.lowpass_Hz = *f;
+  }
+  o.wavelet = args.wavelet;
+  o.calibration = args.calibration;
+  const auto a = analysis::analyze_file(args.input, o);
+  const std::string dir = args.out.empty() ? analysis::default_analysis_directory(args.input) : args.out;
+  const auto files = analysis::write_analysis(dir, a);
+  for (const auto& n : a.notes) fmt::print(stderr, "railnoise: note: {}\n", n);
+  const double T = static_cast<double>(a.input.samples()) / a.input.sampling_rate;
+  fmt::print("{} ({}): {} samples at {:.6g} Hz, {:.4g} s; {} bands {:.4g} .. {:.4g} Hz\n", a.input.path,
+             a.input.format, a.input.samples(), a.input.sampling_rate, T, a.bands.bands.size(),
+             a.bands.bands.bands.empty() ? 0.0 : a.bands.bands.bands.front().centre,
+             a.bands.bands.bands.empty() ? 0.0 : a.bands.bands.bands.back().centre);
+  const std::string w = output::weighting_letter(o.weighting);
+  fmt::print("{:<40} {:>14} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "signal", "dB re", fmt::format("L{}eq", w),
+             fmt::format("L{}Fmax", w), "bands", "L_Aeq", "L_AFmax");
+  for (std::size_t i = 0; i < a.levels.size(); ++i) {
+    const auto& l = a.levels[i];
+    auto f = [](double v) { return std::isfinite(v) ? fmt::format("{:.1f}", v) : std::string("-"); };
+    fmt::print("{:<40} {:>14} {:>9} {:>9} {:>9} {:>9} {:>9}\n", l.name, output::reference_label(l.quantity, l.reference),
+               f(l.leq_db), f(l.lfmax_db), f(a.bands.signals[i].band_sum_db), f(l.laeq_db), f(l.lafmax_db));
+  }
+  fmt::print("results in {}/ ({})\n", dir, fmt::join(files, ", "));
+  return 0;
+}
+
 int cmd_cases() {
   for (const auto& d : case_folders()) {
     if (!fs::is_directory(d)) continue;
@@ -191,6 +252,20 @@ int main(int argc, char** argv) {
   check->add_option("case", case_arg, "case file or bundled case name");
   check->add_option("--set", sets, "override a key")->take_all();
 
+  AnalyzeArgs an;
+  auto* analyze = app.add_subcommand("analyze", "band levels, overall and Fast levels, filtered signals of a measured "
+                                                "CSV (time column + signals) or WAV file");
+  analyze->add_option("input", an.input, "CSV or WAV file")->required();
+  analyze->add_option("--column", an.columns, "signal column to analyse (repeatable; WAV: ch1, ch2, ...)")->take_all();
+  analyze->add_option("--quantity", an.quantity, "acceleration|velocity|pressure|force (default: from the column names; WAV: pressure)");
+  analyze->add_option("--bands", an.bands, "third-octave|octave (default third-octave)");
+  analyze->add_option("--weighting", an.weighting, "A|C|Z for band, Leq and Fast levels (default Z)");
+  analyze->add_option("--method", an.method, "band levels by fft (default, as spectra.csv) or filter-bank");
+  analyze->add_option("--lowpass", an.lowpass, "write zero-phase low-pass filtered signals, e.g. \"2 kHz\"");
+  analyze->add_flag("--wavelet", an.wavelet, "write the Morlet wavelet power map");
+  analyze->add_option("--calibration", an.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
+  analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
+
   auto* cases = app.add_subcommand("cases", "list the bundled cases");
   auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");
 
@@ -203,6 +278,7 @@ int main(int argc, char** argv) {
     if (*run) return cmd_run(case_arg, out, sets, quiet);
     if (*frf) return cmd_frf(case_arg, out, sets);
     if (*check) return cmd_check(case_arg, sets);
+    if (*analyze) return cmd_analyze(an);
     if (*cases) return cmd_cases();
     if (*fmt_cmd) {
       fmt::print("{}", config::case_format_reference());
