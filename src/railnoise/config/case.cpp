@@ -86,6 +86,9 @@ void FishplateOptions::visit(FieldVisitor& v) {
                   "bolt positions relative to the joint centre (inside the fishplate, not in the gap)");
   v.quantity("bolt_stiffness", bolt_stiffness_N_per_m, kStiffness, positive(),
              "vertical stiffness of one bolted connection between fishplate and rail");
+  v.quantity("interface_stiffness", interface_stiffness_N_per_m2, kPressure, non_negative(),
+             "vertical contact stiffness of the fishing surfaces per metre of fishplate (N/m per m; "
+             "the default ties plate and rail); 0: the plates touch the rail at the bolts only");
 }
 
 void JointOptions::visit(FieldVisitor& v) {

@@ -50,14 +50,15 @@ struct SupportOverride {
 struct FishplateOptions {
   bool enabled = true;
   double length_m = 0.6;
-  double area_m2 = 4.0e-3;            // both plates together
-  double second_moment_m4 = 3.3e-6;   // both plates together, vertical bending
+  double area_m2 = 5.75e-3;           // both plates together (2 x 25 mm x 115 mm)
+  double second_moment_m4 = 6.3e-6;   // both plates together, vertical bending (2 x 25 x 115^3 / 12 mm^4)
   double youngs_modulus_Pa = 210e9;
   double poisson_ratio = 0.3;
   double density_kg_per_m3 = 7800;
   double shear_coefficient = 0.833;   // rectangular plates
   std::vector<double> bolt_offsets_m = {-0.24, -0.08, 0.08, 0.24};  // from the joint centre
   double bolt_stiffness_N_per_m = 1e9;  // vertical stiffness of one bolted connection
+  double interface_stiffness_N_per_m2 = 1e11;  // fishing-surface contact, per metre of fishplate
   void visit(FieldVisitor& v);
 };
 

@@ -266,6 +266,7 @@ TrackBuild build_track_layout(Case& c, double x_lo, double x_hi, bool lumped) {
                                              f.density_kg_per_m3 * f.second_moment_m4};
       for (double b : f.bolt_offsets_m) fp.bolt_x_m.push_back(j.position_m + b);
       fp.bolt_stiffness_N_per_m = f.bolt_stiffness_N_per_m;
+      fp.interface_stiffness_N_per_m2 = f.interface_stiffness_N_per_m2;
       L.fishplate = fp;
     }
   } else {

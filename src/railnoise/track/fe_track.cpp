@@ -74,8 +74,17 @@ void FeTrack::build_mesh() {
                                                          rail_node_x_[i + 1] - rail_node_x_[i])});
   }
   if (layout_.fishplate) {
+    // Fishplate nodes at the rail nodes it covers (the rail mesh has nodes at its ends and bolts),
+    // except the rail ends at a gap: one fishplate element spans the gap.
     const auto& f = *layout_.fishplate;
-    fish_node_x_ = subdivide(f.x_begin_m, f.x_end_m, f.bolt_x_m, h);
+    for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
+      const double x = rail_node_x_[i];
+      if (x < f.x_begin_m - kTol || x > f.x_end_m + kTol) continue;
+      const auto [a, b] = layout_.rail_pieces[rail_node_piece_[i]];
+      const bool gap_edge = (std::abs(x - a) < kTol && rail_node_piece_[i] > 0) ||
+                            (std::abs(x - b) < kTol && rail_node_piece_[i] + 1 < static_cast<int>(layout_.rail_pieces.size()));
+      if (!gap_edge) fish_node_x_.push_back(x);
+    }
     for (int i = 0; i + 1 < static_cast<int>(fish_node_x_.size()); ++i)
       fish_elements_.push_back(Element{i, i + 1, fish_node_x_[i], fish_node_x_[i + 1],
                                        TimoshenkoElement(f.beam, fish_node_x_[i + 1] - fish_node_x_[i])});
@@ -151,6 +160,8 @@ void FeTrack::assemble() {
     widen({fish_w_dof_[e.node1], fish_t_dof_[e.node1], fish_w_dof_[e.node2], fish_t_dof_[e.node2]});
   for (std::size_t s = 0; s < support_node.size(); ++s) widen({rail_w_dof_[support_node[s]], sleeper_dofs_[s]});
   for (auto [r, f] : bolts) widen({rail_w_dof_[r], fish_w_dof_[f]});
+  for (int i = 0; i < static_cast<int>(fish_node_x_.size()); ++i)
+    widen({rail_w_dof_[rail_node_at(fish_node_x_[i], "a fishplate node")], fish_w_dof_[i]});
 
   K_ = SymmetricBandMatrix(n_dof_, kd_);
   K_rail_ = SymmetricBandMatrix(n_dof_, kd_);
@@ -196,6 +207,20 @@ void FeTrack::assemble() {
     f_gravity_[sl] += sp.sleeper_mass_kg * g;
   }
   for (auto [r, f] : bolts) spring(K_, rail_w_dof_[r], fish_w_dof_[f], layout_.fishplate->bolt_stiffness_N_per_m);
+  if (layout_.fishplate && layout_.fishplate->interface_stiffness_N_per_m2 > 0) {
+    const double kf = layout_.fishplate->interface_stiffness_N_per_m2;
+    const int nf = static_cast<int>(fish_node_x_.size());
+    for (int i = 0; i < nf; ++i) {
+      const double left = i > 0 ? fish_node_x_[i] - fish_node_x_[i - 1] : 0.0;
+      const double right = i + 1 < nf ? fish_node_x_[i + 1] - fish_node_x_[i] : 0.0;
+      // Tributary length on the rail side only: not across the gap.
+      const int r = rail_node_at(fish_node_x_[i], "a fishplate node");
+      const auto [a, b] = layout_.rail_pieces[rail_node_piece_[r]];
+      const double l = 0.5 * ((fish_node_x_[i] - left >= a - kTol ? left : 0.0) +
+                              (fish_node_x_[i] + right <= b + kTol ? right : 0.0));
+      spring(K_, rail_w_dof_[r], fish_w_dof_[i], kf * l);
+    }
+  }
 }
 
 bool FeTrack::on_rail(double x) const {

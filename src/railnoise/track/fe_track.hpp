@@ -30,6 +30,9 @@ struct Fishplate {
   BeamElementProperties beam;
   std::vector<double> bolt_x_m;
   double bolt_stiffness_N_per_m = 0;
+  // Contact of the fishing surfaces: distributed vertical stiffness between fishplate and rail
+  // (N/m per m), lumped at the common nodes with their tributary lengths. 0: bolts only.
+  double interface_stiffness_N_per_m2 = 0;
 };
 
 // Plain description of the track to assemble.
