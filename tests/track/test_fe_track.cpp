@@ -115,14 +115,23 @@ TEST(FeTrack, StaticDeflectionMatchesDiscreteSupportModelAndWinklerEstimate) {
   EXPECT_NEAR(0.5 * (w_sleeper + w_mid) / winkler, 1.0, 0.08);
 }
 
-// Receptance of the FE track vs the analytic Timoshenko rail on the same discrete supports:
-// within 2 % in magnitude away from resonance peaks; peak frequencies within 1 %. Checked from
-// 50 Hz to 2.4 kHz: above about 2.6 kHz the two differ increasingly (22 % at 2.8 kHz), which is
-// not yet explained (see docs/validation.md); the issue asks for 3 kHz.
+// Receptance of the FE track vs the analytic Timoshenko rail on the same discrete supports,
+// 50 Hz - 3 kHz: within 2 % in magnitude outside +-3 % of every peak and dip of the analytic
+// curves; the frequencies of the peaks and dips agree within 1 %.
+// The FE rail needs short elements here: the element keeps the shear strain constant along each
+// element, so its frequencies converge as h^2 with a coefficient set by the share of shear energy
+// (see TimoshenkoElement.PinnedPinnedFrequencyConvergesAsHSquared). At s/12 the second
+// pinned-pinned frequency (2799.9 Hz, the lower edge of the Bragg stop band, where both curves
+// have a deep dip at ~2810 Hz) comes out 0.76 % high, which moves the dip by ~20 Hz and gave the
+// apparent divergence above 2.6 kHz (x2.2 at 2.8 kHz); at s/48 the shift is 0.05 % and the
+// worst error outside the bands is ~1.3 %. Within the +-3 % band round that dip the remaining
+// differences are the mesh (|H| ~ |f - f_dip|, so a shift df gives df/|f - f_dip|) and, at
+// 2.76-2.80 kHz where the Bloch wave decays by < 0.5 dB per bay, the finite FE rail against the
+// infinite analytic one (see docs/validation-receptance.md).
 TEST(FeTrack, ReceptanceMatchesAnalyticDiscreteSupportModel) {
   const double s = 0.6;
   const int N = 100;
-  const FeTrack T(ballasted(s, N, s / 12, 1.3e9, 45e3, 150, 45e6, 32e3));
+  const FeTrack T(ballasted(s, N, s / 48, 1.3e9, 45e3, 150, 45e6, 32e3));
   std::vector<double> xs;
   for (int k = 0; k < N; ++k) xs.push_back(-0.5 * N * s + (k + 0.5) * s);
   an::SupportProperties sp;
@@ -135,7 +144,7 @@ TEST(FeTrack, ReceptanceMatchesAnalyticDiscreteSupportModel) {
   const double x_sl = xs[N / 2], x_mid = x_sl + 0.5 * s;
 
   std::vector<double> f;
-  for (double fr = 50; fr <= 2400; fr += 5) f.push_back(fr);
+  for (double fr = 50; fr <= 3000; fr += 5) f.push_back(fr);
   std::vector<std::complex<double>> fe_sl, fe_mid, an_sl, an_mid;
   const auto p_sl = T.rail_point(x_sl), p_mid = T.rail_point(x_mid);
   std::vector<std::complex<double>> rhs(T.dof_count());
@@ -153,29 +162,32 @@ TEST(FeTrack, ReceptanceMatchesAnalyticDiscreteSupportModel) {
     an_sl.push_back(an::timoshenko_discrete_receptance(b, xs, {sp}, w, x_sl, {x_sl})[0]);
     an_mid.push_back(an::timoshenko_discrete_receptance(b, xs, {sp}, w, x_mid, {x_mid})[0]);
   }
-  auto peaks = [&](const std::vector<std::complex<double>>& H) {
+  // Local maxima (sign +1) or minima (sign -1) of |H| on the frequency grid.
+  auto extrema = [&](const std::vector<std::complex<double>>& H, int sign) {
     std::vector<double> p;
-    for (std::size_t i = 1; i + 1 < H.size(); ++i)
-      if (std::abs(H[i]) > std::abs(H[i - 1]) && std::abs(H[i]) >= std::abs(H[i + 1])) p.push_back(f[i]);
+    for (std::size_t i = 1; i + 1 < H.size(); ++i) {
+      const double a = sign * std::abs(H[i]), l = sign * std::abs(H[i - 1]), r = sign * std::abs(H[i + 1]);
+      if (a > l && a >= r) p.push_back(f[i]);
+    }
     return p;
   };
+  std::vector<double> excluded;  // peaks and dips of both analytic curves
+  for (const auto* H : {&an_sl, &an_mid})
+    for (int sign : {1, -1})
+      for (double p : extrema(*H, sign)) excluded.push_back(p);
   for (auto [fe, ref, name] : {std::tuple{&fe_sl, &an_sl, "above sleeper"}, std::tuple{&fe_mid, &an_mid, "mid-span"}}) {
-    const auto pk = peaks(*ref);
-    const auto pk_fe = peaks(*fe);
-    ASSERT_EQ(pk.size(), pk_fe.size()) << name;
-    for (std::size_t i = 0; i < pk.size(); ++i) EXPECT_NEAR(pk_fe[i] / pk[i], 1.0, 0.01) << name << " peak " << pk[i];
+    for (int sign : {1, -1}) {
+      const auto pk = extrema(*ref, sign);
+      const auto pk_fe = extrema(*fe, sign);
+      ASSERT_EQ(pk.size(), pk_fe.size()) << name << (sign > 0 ? " peaks" : " dips");
+      for (std::size_t i = 0; i < pk.size(); ++i)
+        EXPECT_NEAR(pk_fe[i] / pk[i], 1.0, 0.01) << name << (sign > 0 ? " peak " : " dip ") << pk[i];
+    }
     double worst = 0, worst_f = 0;
     for (std::size_t i = 0; i < f.size(); ++i) {
-      bool near_peak = false;
-      for (double p : pk) near_peak |= std::abs(f[i] / p - 1.0) < 0.05;
-      // and away from the peaks and dips of both curves (the pinned-pinned resonance at mid-span
-      // shows as a peak-dip pair above the sleeper)
-      for (const auto* H : {&an_sl, &an_mid})
-        for (std::size_t k = 1; k + 1 < H->size(); ++k) {
-          const double a = std::abs((*H)[k]), l = std::abs((*H)[k - 1]), r = std::abs((*H)[k + 1]);
-          if ((a < l && a <= r) || (a > l && a >= r)) near_peak |= std::abs(f[i] / f[k] - 1.0) < 0.08;
-        }
-      if (near_peak) continue;
+      bool near_extremum = false;
+      for (double p : excluded) near_extremum |= std::abs(f[i] / p - 1.0) < 0.03;
+      if (near_extremum) continue;
       const double err = std::abs(std::abs((*fe)[i]) / std::abs((*ref)[i]) - 1.0);
       if (err > worst) worst_f = f[i];
       worst = std::max(worst, err);
@@ -183,6 +195,73 @@ TEST(FeTrack, ReceptanceMatchesAnalyticDiscreteSupportModel) {
     EXPECT_LT(worst, 0.02) << name << " worst at " << worst_f << " Hz";
     RecordProperty(std::string("max_magnitude_error_") + (name[0] == 'a' ? "sleeper" : "mid"), std::to_string(worst));
   }
+}
+
+// Simply supported 0.6 m span (the second pinned-pinned mode of the track, 2799.9 Hz for 54E1):
+// the element's frequencies converge to the Timoshenko value as h^2, not h^4 as an Euler-Bernoulli
+// Hermite element does. The element space holds the shear strain gamma = w' - theta constant in
+// each element, while in a vibration mode it varies as cos(qx); the piecewise-constant best fit
+// leaves (qh)^2/12 of the shear energy, so (Rayleigh-Ritz) d(omega)/omega ~ f_s (qh)^2/24, with f_s
+// the shear share of the strain energy (0.66 here). In the Euler-Bernoulli limit (kGA x 1e6) the
+// error falls as h^4.
+TEST(TimoshenkoElement, PinnedPinnedFrequencyConvergesAsHSquared) {
+  const RailSection r = uic54();
+  const an::BeamProperties b = beam_of(r);
+  const double L = 0.6;
+  auto fe_mode2 = [&](const BeamElementProperties& p, int n) {
+    const int nd = 2 * (n + 1);
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nd, nd), M = K;
+    const TimoshenkoElement e(p, L / n);
+    for (int i = 0; i < n; ++i) {
+      K.block<4, 4>(2 * i, 2 * i) += e.stiffness();
+      M.block<4, 4>(2 * i, 2 * i) += e.consistent_mass();
+    }
+    std::vector<int> keep;  // w = 0 at both ends
+    for (int i = 0; i < nd; ++i)
+      if (i != 0 && i != nd - 2) keep.push_back(i);
+    const int nk = static_cast<int>(keep.size());
+    Eigen::MatrixXd Kr(nk, nk), Mr(nk, nk);
+    for (int i = 0; i < nk; ++i)
+      for (int j = 0; j < nk; ++j) {
+        Kr(i, j) = K(keep[i], keep[j]);
+        Mr(i, j) = M(keep[i], keep[j]);
+      }
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kr, Mr);
+    return std::sqrt(es.eigenvalues()(1)) / (2 * std::numbers::pi);
+  };
+  const BeamElementProperties p{r.bending_stiffness(), r.shear_stiffness(), r.mass_per_length(),
+                                r.density_kg_per_m3 * r.second_moment_m4};
+  // Mode 2 of the span L is mode 1 of L/2.
+  const double exact = an::pinned_pinned_frequency_timoshenko_Hz(b, 0.5 * L);
+  EXPECT_NEAR(exact, 2799.86, 0.01);
+  // Shear share of the strain energy in the exact mode w = sin(qx), theta = beta cos(qx).
+  const double q = 2 * std::numbers::pi / L, w = 2 * std::numbers::pi * exact;
+  const double beta = p.kGA * q / (p.kGA + p.EI * q * q - p.rhoI * w * w);
+  const double shear = p.kGA * (q - beta) * (q - beta), bend = p.EI * beta * beta * q * q;
+  const double fs = shear / (shear + bend);
+  EXPECT_NEAR(fs, 0.657, 0.005);
+  double prev = 0;
+  for (int n : {12, 24, 48}) {
+    const double err = fe_mode2(p, n) / exact - 1.0;
+    const double qh = q * L / n;
+    EXPECT_GT(err, 0.0) << n;  // Rayleigh-Ritz: from above
+    EXPECT_NEAR(err / (fs * qh * qh / 24), 1.0, 0.03) << n;
+    if (prev > 0) {
+      EXPECT_NEAR(prev / err, 4.0, 0.05) << n;
+    }
+    prev = err;
+  }
+  EXPECT_NEAR(fe_mode2(p, 12) / exact - 1.0, 7.56e-3, 0.05e-3);  // s/12: +21 Hz
+  EXPECT_LT(fe_mode2(p, 48) / exact - 1.0, 5e-4);                 // s/48: +1.3 Hz
+  // Euler-Bernoulli limit: Hermite cubics, h^4. Exact: the same Timoshenko dispersion relation at
+  // xi = q (the closed form of an::pinned_pinned_frequency_timoshenko_Hz, here with kGA x 1e6).
+  const BeamElementProperties eb{p.EI, p.kGA * 1e6, p.rhoA, p.rhoI};
+  const double qa = eb.rhoI * eb.rhoA / eb.kGA, qb = eb.rhoA + eb.rhoI * q * q + eb.EI * q * q * eb.rhoA / eb.kGA,
+               qc = eb.EI * q * q * q * q;
+  const double exact_eb = std::sqrt(2 * qc / (qb + std::sqrt(qb * qb - 4 * qa * qc))) / (2 * std::numbers::pi);
+  const double e12 = fe_mode2(eb, 12) / exact_eb - 1.0, e24 = fe_mode2(eb, 24) / exact_eb - 1.0;
+  EXPECT_LT(e12, 1e-4);
+  EXPECT_NEAR(e12 / e24, 16.0, 1.0);
 }
 
 // Timoshenko element: the closed-form stiffness reproduces the cantilever tip deflection
