@@ -70,17 +70,21 @@ TimeSeries read_csv_series(const std::string& path) {
   const auto& tt = t.columns[static_cast<std::size_t>(time)];
   const std::size_t n = tt.size();
   if (n < 2) fail(path, fmt::format("has {} data row: a record needs at least two samples", n));
-  const double step = (tt[n - 1] - tt[0]) / static_cast<double>(n - 1);
-  for (std::size_t i = 1; i < n; ++i) {
-    const double d = tt[i] - tt[i - 1];
-    if (!(d > 0))
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(tt[i] > tt[i - 1]))
       fail(path, fmt::format("non-uniform sampling: the time does not increase from data row {} to {} ({} s to {} s)",
                              i, i + 1, num(tt[i - 1]), num(tt[i])),
            t.names[time]);
-    if (std::abs(d - step) > kSamplingTolerance * step)
-      fail(path, fmt::format("non-uniform sampling: the time step from data row {} to {} ({} s to {} s) is {} s, "
-                             "the mean step is {} s (tolerance {} %); resample the record to a uniform step",
-                             i, i + 1, num(tt[i - 1]), num(tt[i]), num(d), num(step), 100 * kSamplingTolerance),
+  // Every sample within a tolerance of the uniform grid through the first and last: tolerates the
+  // rounding of printed times, catches dropped or repeated samples and changes of rate.
+  const double step = (tt[n - 1] - tt[0]) / static_cast<double>(n - 1);
+  for (std::size_t i = 1; i < n; ++i) {
+    const double grid = tt[0] + static_cast<double>(i) * step;
+    if (std::abs(tt[i] - grid) > kSamplingTolerance * step)
+      fail(path, fmt::format("non-uniform sampling: data row {} is at {} s, {} s off the uniform grid of the mean step "
+                             "{} s (tolerance {} % of the step; previous row at {} s); resample the record to a uniform "
+                             "step",
+                             i + 1, num(tt[i]), num(tt[i] - grid), num(step), 100 * kSamplingTolerance, num(tt[i - 1])),
            t.names[time]);
   }
   TimeSeries s;

@@ -32,8 +32,9 @@ struct TimeSeries {
   std::size_t samples() const { return columns.empty() ? 0 : columns[0].size(); }
 };
 
-// Relative tolerance on the time steps of a CSV record: every step within 1 % of the mean step.
-inline constexpr double kSamplingTolerance = 0.01;
+// Tolerance on the time column of a CSV record: every sample lies within 10 % of the mean step of
+// the uniform grid through the first and the last sample (printed times may be rounded).
+inline constexpr double kSamplingTolerance = 0.1;
 
 // Reads a CSV table or a WAV file (recognised by its RIFF header, else by the .wav extension).
 // CSV: the time column is the one named t, t_s, time or time_s (case-insensitive, a " [s]" or
