@@ -308,6 +308,20 @@ TEST(AnalyzeErrors, BadWavFilesAreRefused) {
     needles.push_back(p.string());
     expect_input_error([&] { analysis::read_time_series(p.string()); }, needles);
   }
+  // WAVE_FORMAT_EXTENSIBLE with the IEEE-float sub-format, one channel, samples 0.5 and -0.25.
+  {
+    const auto e = dir / "extensible.wav";
+    std::string fmt_chunk = le16(0xFFFE) + le16(1) + le32(8000) + le32(32000) + le16(4) + le16(32) + le16(22) +
+                            le16(32) + le32(4) + le16(3) + std::string("\x00\x00\x00\x00\x10\x00\x80\x00\x00\xAA\x00\x38\x9B\x71", 14);
+    float v[2] = {0.5f, -0.25f};
+    std::string data(reinterpret_cast<const char*>(v), 8);
+    write_bytes(e, "RIFF" + le32(4 + 8 + 40 + 8 + 8) + "WAVEfmt " + le32(40) + fmt_chunk + "data" + le32(8) + data);
+    const auto w = analysis::read_wav(e.string());
+    ASSERT_EQ(w.frames(), 2u);
+    EXPECT_TRUE(w.is_float);
+    EXPECT_DOUBLE_EQ(w.channels[0][0], 0.5);
+    EXPECT_DOUBLE_EQ(w.channels[0][1], -0.25);
+  }
   // NaN in a float WAV.
   const auto p = dir / "nan.wav";
   analysis::write_wav(p.string(), 8000, {{0.0, std::nan(""), 0.1}}, 32, true);
