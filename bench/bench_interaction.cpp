@@ -29,6 +29,9 @@ BENCHMARK_CAPTURE(run_reference, newmark_h0p3, std::vector<std::string>{"track.e
     ->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(run_reference, newmark_h0p15, std::vector<std::string>{})
     ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(run_reference, central_difference_h0p15,
+                  std::vector<std::string>{"run.scheme=\"central_difference\""})
+    ->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_CAPTURE(run_reference, central_difference_h0p1,
                   std::vector<std::string>{"run.scheme=\"central_difference\"", "track.element_length=\"0.1 m\""})
     ->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -79,7 +79,7 @@ struct TrackOptions {
   double sleeper_spacing_m = 0.6;
   double sleeper_offset_m = 0.3;  // x of sleeper k = 0
   std::optional<double> element_length_m;  // auto: from max_frequency
-  double elements_per_wavelength = 8;
+  double elements_per_wavelength = 12;
   std::string mass_matrix = "auto";  // auto | consistent | lumped
   SupportOptions support;
   std::vector<SupportOverride> support_overrides;
