@@ -73,12 +73,12 @@ std::complex<double> reflection_coefficient(const Ground& g, double frequency, d
 Point3 mirror(const Point3& p, double ground_height) { return {p.x, p.y, 2.0 * ground_height - p.z}; }
 
 ImageGeometry image_geometry(const Point3& source, const Point3& receiver, double ground_height) {
-  if (!(source.z > ground_height))
+  if (!(source.z >= ground_height))
     signal::throw_input_error("source height (m)", fmt::format("{}", source.z),
-                              fmt::format("the source must lie above the ground plane z = {} m", ground_height));
-  if (!(receiver.z > ground_height))
+                              fmt::format("the source must not lie below the ground plane z = {} m", ground_height));
+  if (!(receiver.z >= ground_height))
     signal::throw_input_error("receiver height (m)", fmt::format("{}", receiver.z),
-                              fmt::format("the receiver must lie above the ground plane z = {} m", ground_height));
+                              fmt::format("the receiver must not lie below the ground plane z = {} m", ground_height));
   ImageGeometry g;
   g.image = mirror(source, ground_height);
   g.direct = distance(source, receiver);

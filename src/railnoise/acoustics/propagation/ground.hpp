@@ -50,7 +50,8 @@ struct ImageGeometry {
   Point3 image;                // S′
 };
 Point3 mirror(const Point3& p, double ground_height);
-// Source and receiver must both lie above the plane.
+// Source and receiver must not lie below the plane (on it is allowed: the sleeper source at
+// z = −0.2 m sits on the default plane, where the image doubles the pressure).
 ImageGeometry image_geometry(const Point3& source, const Point3& receiver, double ground_height);
 
 // 1 + Q (r₁/r₂) e^{ik(r₂ − r₁)}: complex pressure of direct + image relative to the direct path.
