@@ -105,6 +105,17 @@ TEST(Piston, BandAverageOfTheLowFrequencyLaw) {
   for (std::size_t i = 0; i < s.size(); i += 3) std::printf(" %s:%.3g", bands.bands[i].label.c_str(), s[i]);
   std::printf("\n");
   EXPECT_NEAR(s.back(), 1.0, 0.05);
+  // The fixed band rule against a fine adaptive average of the same σ(f).
+  for (std::size_t i = 0; i < bands.size(); i += 4) {
+    const auto& b = bands.bands[i];
+    double ref = 0.0;
+    const int m = 400;
+    for (int j = 0; j < m; ++j) {
+      const double f = b.lower + (j + 0.5) * (b.upper - b.lower) / m;
+      ref += rectangular_piston_efficiency_at(sleeper, f, air) / m;
+    }
+    EXPECT_NEAR(s[i] / ref, 1.0, 1e-4) << b.label;
+  }
 }
 
 TEST(Piston, RejectsBadGeometry) {

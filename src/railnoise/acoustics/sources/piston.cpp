@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "railnoise/acoustics/sources/piston.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -64,12 +65,11 @@ double rectangular_piston_efficiency(const RectangularPiston& piston, double k) 
   // Oscillation in φ: R varies over [min(a,b), diagonal]; resolve ≈ 4 panels per cycle of kR.
   const double cycles = k * std::hypot(a, b) / (2.0 * pi);
   const int n = 12;
+  // The integrand is smooth (analytic) on each side of the corner: a fixed 12-point rule on panels of
+  // ≤ 1/4 cycle is accurate to ≈ 1e-13 (checked against the Cartesian form P2 in the tests).
   auto part = [&](double lo, double hi) {
-    const int panels = 2 + static_cast<int>(std::ceil(2.0 * cycles * (hi - lo) / (0.5 * pi)));
-    double s = 0.0;
-    const double h = (hi - lo) / panels;
-    for (int p = 0; p < panels; ++p) s += quad::adaptive(integrand, lo + p * h, lo + (p + 1) * h, 1e-11, 0.0, n, 30);
-    return s;
+    const int panels = 2 + static_cast<int>(std::ceil(4.0 * cycles * (hi - lo) / (0.5 * pi)));
+    return quad::composite(integrand, lo, hi, panels, n);
   };
   const double integral = part(0.0, corner) + part(corner, 0.5 * pi);
   return 2.0 * k / (pi * a * b) * integral;
@@ -114,7 +114,11 @@ double rectangular_piston_band_efficiency(const RectangularPiston& piston, const
                                           const Air& air) {
   require_valid(piston);
   auto f = [&](double freq) { return rectangular_piston_efficiency_at(piston, freq, air); };
-  return quad::adaptive(f, band.lower, band.upper, 1e-6, 0.0, 6, 12) / (band.upper - band.lower);
+  // σ(f) oscillates in k with period ≈ 2π/(largest dimension): one 8-point panel per period.
+  const double dk = air.wavenumber(band.upper) - air.wavenumber(band.lower);
+  const double size = std::max(piston.length, piston.width);
+  const int panels = 1 + static_cast<int>(std::ceil(dk * size / (2.0 * pi)));
+  return quad::composite(f, band.lower, band.upper, panels, 8) / (band.upper - band.lower);
 }
 
 std::vector<double> rectangular_piston_band_efficiencies(const RectangularPiston& piston,
