@@ -72,10 +72,10 @@ TEST(Piston, SquareAgreesWithEqualAreaCircleInBothLimits) {
 }
 
 TEST(Piston, NeverRadiatesMuchMoreThanUnity) {
-  double worst = 0.0, worst_f = 0.0;
   const Air air;
-  for (double f = 10.0; f <= 20000.0; f *= 1.02) {
-    for (const auto& p : {sleeper, square}) {
+  for (const auto& p : {sleeper, square}) {
+    double worst = 0.0, worst_f = 0.0;
+    for (double f = 10.0; f <= 20000.0; f *= 1.02) {
       const double s = rectangular_piston_efficiency_at(p, f, air);
       EXPECT_GE(s, 0.0);
       if (s > worst) {
@@ -83,9 +83,10 @@ TEST(Piston, NeverRadiatesMuchMoreThanUnity) {
         worst_f = f;
       }
     }
+    EXPECT_LT(worst, 1.2);
+    std::printf("[piston] %g x %g m: max σ over 10 Hz–20 kHz: %.4f at %.0f Hz\n", p.length, p.width,
+                worst, worst_f);
   }
-  EXPECT_LT(worst, 1.2);
-  std::printf("[piston] max σ over 10 Hz–20 kHz: %.4f at %.0f Hz\n", worst, worst_f);
 }
 
 TEST(Piston, BandAverageOfTheLowFrequencyLaw) {
