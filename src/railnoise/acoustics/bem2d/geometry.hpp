@@ -49,7 +49,7 @@ struct MeshOptions {
   double sound_speed = 343.0;            // for lambda [m/s]
   double max_element_length = 0.0;       // extra absolute cap [m]; 0: none
   int min_elements = 64;                 // cap so that the perimeter has at least this many elements
-  int corner_levels = 2;                 // bisections of the element at each corner (0: none)
+  int corner_levels = 1;                 // bisections of the element at each corner (0: none)
   double corner_angle_deg = 20.0;        // a vertex is a corner when the edge direction turns more
 };
 
