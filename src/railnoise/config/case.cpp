@@ -123,6 +123,13 @@ void TrackOptions::visit(FieldVisitor& v) {
   visit_table(v, "joint", joint, "rail joint with gap, fishplates and running-surface geometry");
   v.text("roughness_csv", roughness_csv, {},
          "rail running-surface profile over the track: CSV with columns x (m) and z (m, up positive)");
+  v.boolean("absorbing_ends", absorbing_ends,
+            "non-reflecting track ends: graded dashpots from the rail to the ground over "
+            "absorbing_length at each end (reflection measured in docs/validation.md); the automatic "
+            "track extension is then 3 spans plus absorbing_length");
+  v.quantity("absorbing_length", absorbing_length_m, kLength, positive(), "length of each absorbing zone");
+  v.quantity("absorbing_damping", absorbing_damping_N_s_per_m2, kDampingPerLength, positive(),
+             "damping per metre of rail at the very end; it grows as the square of the depth into the zone");
 }
 
 void FlatOptions::visit(FieldVisitor& v) {

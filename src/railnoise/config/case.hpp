@@ -85,6 +85,9 @@ struct TrackOptions {
   std::vector<SupportOverride> support_overrides;
   JointOptions joint;
   std::string roughness_csv;  // rail running-surface profile (x, z) over the track
+  bool absorbing_ends = false;
+  double absorbing_length_m = 15.0;
+  double absorbing_damping_N_s_per_m2 = 1e5;
   void visit(FieldVisitor& v);
 };
 

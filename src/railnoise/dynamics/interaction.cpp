@@ -256,6 +256,18 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
   VectorXd rhs(nt), tmp(nt), rv(nv);
   const VectorXd fg = Eigen::Map<const VectorXd>(T.gravity_load().data(), nt);
 
+  // Vibration field points.
+  std::vector<track::RailPoint> field_points;
+  for (double x : m.field_rail_x_m) field_points.push_back(T.rail_point(x));
+  res.field_rail_x_m = m.field_rail_x_m;
+  res.field_rail_v.resize(field_points.size());
+  if (m.field_sleepers) {
+    for (const auto& sp : T.layout().supports) res.field_sleeper_x_m.push_back(sp.x_m);
+    res.field_sleeper_v.resize(T.layout().supports.size());
+  }
+  for (auto& h : res.field_rail_v) h.reserve(s.steps / s.record_every + 1);
+  for (auto& h : res.field_sleeper_v) h.reserve(s.steps / s.record_every + 1);
+
   // Track velocity = v_base + v_c * a (Newmark: v itself; central difference: the half-step
   // velocity plus dt/2 times the acceleration, evaluated only where it is recorded).
   const VectorXd* v_base = &v;
@@ -277,6 +289,12 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
       h.rail.u.push_back(dot4(p, u.data()) + p.local_compliance * F(w));
       h.rail.v.push_back(dot4(p, v_base->data()) + v_c * dot4(p, a.data()));
       h.rail.a.push_back(dot4(p, a.data()));
+    }
+    for (std::size_t k = 0; k < field_points.size(); ++k)
+      res.field_rail_v[k].push_back(dot4(field_points[k], v_base->data()) + v_c * dot4(field_points[k], a.data()));
+    for (std::size_t k = 0; k < res.field_sleeper_v.size(); ++k) {
+      const int d = T.sleeper_dof(static_cast<int>(k));
+      res.field_sleeper_v[k].push_back((*v_base)(d) + v_c * a(d));
     }
     for (std::size_t k = 0; k < m.probes.size(); ++k) {
       res.probes[k].u.push_back(probes.value(m, k, u.data(), z.data()));

@@ -33,6 +33,10 @@ struct InteractionModel {
   double hertz_constant = 9.41e10;                     // C_H (N/m^1.5)
   std::vector<excitation::Trajectory> trajectories;    // per wheel, at the time steps 0..steps
   std::vector<Probe> probes;
+  // Vibration field for sound radiation: rail velocity at these x (empty: none) and, if
+  // field_sleepers, every sleeper's velocity, recorded like the probes.
+  std::vector<double> field_rail_x_m;
+  bool field_sleepers = false;
 };
 
 struct SolverSettings {
@@ -63,6 +67,11 @@ struct InteractionResult {
   std::vector<WheelHistory> wheels;
   std::vector<std::string> probe_names;
   std::vector<PointHistory> probes;
+  // Vibration field (when requested): velocity histories [point][recorded instant] (m/s).
+  std::vector<double> field_rail_x_m;
+  std::vector<std::vector<double>> field_rail_v;
+  std::vector<double> field_sleeper_x_m;
+  std::vector<std::vector<double>> field_sleeper_v;
   double dt_s = 0;
   std::size_t steps = 0;
   double wall_time_s = 0;

@@ -192,6 +192,9 @@ TrackBuild build_track_layout(Case& c, double x_lo, double x_hi, bool lumped) {
   // rate of the rail on a continuous (smeared) foundation, minimised over 50 Hz .. max_frequency.
   if (c.run.track_extension_m) {
     tb.extension_m = *c.run.track_extension_m;
+  } else if (c.track.absorbing_ends) {
+    tb.extension_m = 3.0 * s + c.track.absorbing_length_m;
+    c.run.track_extension_m = tb.extension_m;
   } else {
     double dr_min = 1e300;
     for (int i = 0; i <= 60; ++i) {
@@ -219,6 +222,14 @@ TrackBuild build_track_layout(Case& c, double x_lo, double x_hi, bool lumped) {
   L.max_element_length_m = tb.element_length_m;
   L.lumped_mass = lumped;
   L.gravity_m_per_s2 = kGravity;
+  if (c.track.absorbing_ends) {
+    L.absorbing_length_m = c.track.absorbing_length_m;
+    L.absorbing_damping_N_s_per_m2 = c.track.absorbing_damping_N_s_per_m2;
+    if (tb.extension_m < c.track.absorbing_length_m + s)
+      tb.warnings.push_back(fmt::format("run.track_extension {:.2f} m leaves less than one span between the "
+                                        "travelled stretch and the absorbing zones ({:.2f} m)",
+                                        tb.extension_m, c.track.absorbing_length_m));
+  }
   std::vector<Diagnostic> problems;
   for (int k = k_lo; k <= k_hi; ++k) {
     track::Support sp;

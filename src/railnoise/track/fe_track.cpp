@@ -160,8 +160,13 @@ void FeTrack::assemble() {
     widen({fish_w_dof_[e.node1], fish_t_dof_[e.node1], fish_w_dof_[e.node2], fish_t_dof_[e.node2]});
   for (std::size_t s = 0; s < support_node.size(); ++s) widen({rail_w_dof_[support_node[s]], sleeper_dofs_[s]});
   for (auto [r, f] : bolts) widen({rail_w_dof_[r], fish_w_dof_[f]});
-  for (int i = 0; i < static_cast<int>(fish_node_x_.size()); ++i)
-    widen({rail_w_dof_[rail_node_at(fish_node_x_[i], "a fishplate node")], fish_w_dof_[i]});
+  if (layout_.fishplate)
+    for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
+      const double x = rail_node_x_[i];
+      if (x < layout_.fishplate->x_begin_m - kTol || x > layout_.fishplate->x_end_m + kTol) continue;
+      const RailPoint fp = fishplate_point(x);
+      widen({rail_w_dof_[i], fp.dofs[0], fp.dofs[1], fp.dofs[2], fp.dofs[3]});
+    }
 
   K_ = SymmetricBandMatrix(n_dof_, kd_);
   K_rail_ = SymmetricBandMatrix(n_dof_, kd_);
@@ -207,6 +212,58 @@ void FeTrack::assemble() {
     f_gravity_[sl] += sp.sleeper_mass_kg * g;
   }
   for (auto [r, f] : bolts) spring(K_, rail_w_dof_[r], fish_w_dof_[f], layout_.fishplate->bolt_stiffness_N_per_m);
+  if (layout_.absorbing_length_m > 0) {
+    // Graded dashpots to the ground near the outer ends, lumped with tributary lengths.
+    const double La = layout_.absorbing_length_m, x0 = x_min(), x1 = x_max();
+    const int nn = static_cast<int>(rail_node_x_.size());
+    for (int i = 0; i < nn; ++i) {
+      const double x = rail_node_x_[i];
+      const double depth = std::max(La - (x - x0), La - (x1 - x)) / La;  // 1 at an end
+      if (depth <= 0) continue;
+      const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i];
+      const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i];
+      const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
+      C_.add(rail_w_dof_[i], rail_w_dof_[i], layout_.absorbing_damping_N_s_per_m2 * depth * depth * l);
+    }
+  }
+  if (layout_.fishplate && layout_.fishplate->interface_stiffness_N_per_m2 > 0) {
+    // Fishing surfaces: every rail node under the fishplate (the rail ends at the gap included) is
+    // tied to the fishplate at the same x, through the fishplate's shape functions, by a spring
+    // of the interface stiffness times the node's tributary length along its rail piece.
+    const double kf = layout_.fishplate->interface_stiffness_N_per_m2;
+    const auto& f = *layout_.fishplate;
+    const int nn = static_cast<int>(rail_node_x_.size());
+    for (int i = 0; i < nn; ++i) {
+      const double x = rail_node_x_[i];
+      if (x < f.x_begin_m - kTol || x > f.x_end_m + kTol) continue;
+      const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i] && rail_node_x_[i - 1] >= f.x_begin_m - kTol;
+      const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i] && rail_node_x_[i + 1] <= f.x_end_m + kTol;
+      const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
+      const RailPoint fp = fishplate_point(x);
+      std::array<std::pair<int, double>, 5> b = {std::pair{rail_w_dof_[i], 1.0}, std::pair{fp.dofs[0], -fp.shape(0)},
+                                                 std::pair{fp.dofs[1], -fp.shape(1)}, std::pair{fp.dofs[2], -fp.shape(2)},
+                                                 std::pair{fp.dofs[3], -fp.shape(3)}};
+      for (int p = 0; p < 5; ++p)
+        for (int q = 0; q <= p; ++q) {
+          const double v = kf * l * b[p].second * b[q].second;
+          if (v != 0.0 || p == q) K_.add(b[p].first, b[q].first, (b[p].first == b[q].first && p != q) ? 2 * v : v);
+        }
+    }
+  }
+  if (layout_.absorbing_length_m > 0) {
+    // Graded dashpots to the ground near the outer ends, lumped with tributary lengths.
+    const double La = layout_.absorbing_length_m, x0 = x_min(), x1 = x_max();
+    const int nn = static_cast<int>(rail_node_x_.size());
+    for (int i = 0; i < nn; ++i) {
+      const double x = rail_node_x_[i];
+      const double depth = std::max(La - (x - x0), La - (x1 - x)) / La;  // 1 at an end
+      if (depth <= 0) continue;
+      const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i];
+      const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i];
+      const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
+      C_.add(rail_w_dof_[i], rail_w_dof_[i], layout_.absorbing_damping_N_s_per_m2 * depth * depth * l);
+    }
+  }
   if (layout_.fishplate && layout_.fishplate->interface_stiffness_N_per_m2 > 0) {
     const double kf = layout_.fishplate->interface_stiffness_N_per_m2;
     const int nf = static_cast<int>(fish_node_x_.size());

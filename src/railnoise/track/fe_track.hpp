@@ -44,6 +44,10 @@ struct TrackLayout {
   double max_element_length_m = 0.1;
   bool lumped_mass = false;
   double gravity_m_per_s2 = 9.81;
+  // Non-reflecting ends: over this length at each outer rail end, viscous dampers from the rail to
+  // the ground grow as c'(s) = c'_max s^2 (s = 0 at the zone's inner edge, 1 at the rail end).
+  double absorbing_length_m = 0.0;
+  double absorbing_damping_N_s_per_m2 = 0.0;  // c'_max
 };
 
 // A point on the rail: element, local position and the interpolation to its nodes.
