@@ -214,6 +214,45 @@ void FrfOptions::visit(FieldVisitor& v) {
                   "joint (or the track centre) and the mid-span next to it");
 }
 
+void ReceiverOptions::visit(FieldVisitor& v) {
+  v.text("name", name, {}, "receiver name");
+  v.quantity("x", x_m, kLength, any_value(), "position along the track");
+  v.quantity("y", y_m, kLength, any_value(), "lateral distance from the track centre line");
+  v.quantity("z", z_m, kLength, any_value(), "height above the rail head");
+}
+
+void SoundOptions::visit(FieldVisitor& v) {
+  v.boolean("enabled", enabled, "compute sound radiation and levels at receivers");
+  v.boolean("efficiency_model", efficiency_model,
+            "radiation efficiencies (2D BEM rail, baffled-piston sleepers, sphere-equivalent wheel) "
+            "with point sources, ground reflection and air absorption");
+  v.boolean("passby_model", passby_model, "seed 001 pass-by formulas, eqs. 2-11");
+  v.boolean("iso3095_receiver", iso3095_receiver, "receiver at 7.5 m from the track centre, 1.2 m above the rail head, x = 0");
+  v.boolean("seed000_receivers", seed000_receivers,
+            "seed 000 receivers: 0.03 m from the fishplate and 1.5, 3, 6 m at axle height (0.6 m)");
+  visit_array(v, "receivers", receivers, "further receivers");
+  v.quantity("air_temperature_C", air_temperature_C, kDimensionless, in_range(-20, 50),
+             "air temperature in degrees Celsius (ISO 9613-1 absorption, speed of sound)");
+  v.quantity("relative_humidity_percent", relative_humidity_percent, kDimensionless, in_range(10, 100),
+             "relative humidity in percent");
+  v.text("ground", ground, {"rigid", "porous", "none"},
+         "ground reflection: rigid, porous (Delany-Bazley) or none (free field)");
+  v.quantity("ground_height", ground_height_m, kLength, in_range(-5, 0), "ground plane height (below the rail head)");
+  v.quantity("flow_resistivity", flow_resistivity_Pa_s_per_m2, units::Dimension{2, -6, -2}, positive(),
+             "flow resistivity of porous ground (Pa s/m^2)");
+  v.boolean("both_rails", both_rails, "add the other rail (and its sleeper ends, wheel) vibrating like the modelled one");
+  v.quantity("rail_y", rail_y_m, kLength, positive(), "half the distance between the rail centre lines");
+  v.quantity("sleeper_length", sleeper_length_m, kLength, positive(),
+             "radiating length of one half sleeper (l_e of seed 001)");
+  v.quantity("sleeper_width", sleeper_width_m, kLength, positive(), "sleeper width (l_b of seed 001)");
+  v.quantity("wheel_tread_width", wheel_tread_width_m, kLength, positive(), "radiating width of the wheel tread");
+  v.optional_quantity("field_spacing", field_spacing_m, kLength, positive(),
+                      "spacing of the rail points whose velocity is recorded; auto = sleeper_spacing / 2");
+  v.optional_quantity("frame_length", frame_length_s, kTime, positive(),
+                      "frame of the pass-by level history; auto = max(10 ms, run time / 40)");
+  v.text("bem_cache_dir", bem_cache_dir, {}, "folder for cached 2D BEM radiation efficiencies (\"\": memory only)");
+}
+
 void Case::visit(FieldVisitor& v) {
   v.text("name", name, {}, "case name; names the results folder");
   v.text("description", description, {}, "free text");
@@ -223,6 +262,7 @@ void Case::visit(FieldVisitor& v) {
   visit_table(v, "contact", contact, "wheel-rail contact");
   visit_table(v, "output", output, "results folder and probes");
   visit_table(v, "frf", frf, "virtual hammer test (railnoise frf)");
+  visit_table(v, "sound", sound, "sound radiation and receivers");
 }
 
 SourceLocation Case::locate(const std::string& dotted_key) const {

@@ -439,6 +439,14 @@ PreparedRun prepare_run(const Case& input) {
     pr.model.probes.push_back(p);
   }
   if (!problems.empty()) throw InputError(problems);
+  // Vibration field for sound radiation: rail points every field_spacing, and every sleeper.
+  if (c.sound.enabled) {
+    const double dxf = c.sound.field_spacing_m.value_or(0.5 * c.track.sleeper_spacing_m);
+    c.sound.field_spacing_m = dxf;
+    for (double x = T.x_min() + 0.5 * dxf; x < T.x_max(); x += dxf)
+      if (T.on_rail(x)) pr.model.field_rail_x_m.push_back(x);
+    pr.model.field_sleepers = true;
+  }
   pr.model.track = pr.track.get();
   pr.model.vehicle = &pr.vehicle;
   return pr;

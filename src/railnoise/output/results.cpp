@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "railnoise/config/case_io.hpp"
+#include "railnoise/output/sound_output.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/output/spectra.hpp"
 
@@ -128,7 +129,13 @@ void write_run_results(const std::string& dir, const dynamics::PreparedRun& pr,
   write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(pr.resolved));
   write_file_atomic(dir + "/time_history.csv", time_history_csv(pr, r));
   write_file_atomic(dir + "/spectra.csv", spectra_csv(pr, r));
-  write_file_atomic(dir + "/summary.json", run_summary(pr, r).dump(2) + "\n");
+  nlohmann::json summary = run_summary(pr, r);
+  if (pr.resolved.sound.enabled) {
+    const auto sound = acoustics::compute_sound(pr, r);
+    write_sound_results(dir, sound);
+    summary["sound"] = sound_json(sound);
+  }
+  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
 }
 
 std::string frf_csv(const dynamics::FrfResult& r) {

@@ -47,7 +47,16 @@ RelaxationFrequencies relaxation_frequencies(const Atmosphere& atm) {
 double air_absorption_db_per_m(double frequency, const Atmosphere& atm) {
   if (!(std::isfinite(frequency) && frequency >= 0))
     signal::throw_input_error("frequency", fmt::format("{} Hz", frequency), "must be a finite number ≥ 0 Hz");
-  const RelaxationFrequencies fr = relaxation_frequencies(atm);
+  // The relaxation frequencies depend on the atmosphere only: keep the last one (this is called
+  // for every frequency of every band transfer).
+  thread_local Atmosphere last{-1e9, -1e9, -1e9};
+  thread_local RelaxationFrequencies last_fr{};
+  if (atm.temperature_c != last.temperature_c || atm.relative_humidity != last.relative_humidity ||
+      atm.pressure_kpa != last.pressure_kpa) {
+    last_fr = relaxation_frequencies(atm);
+    last = atm;
+  }
+  const RelaxationFrequencies& fr = last_fr;
   const double t = atm.temperature_c + 273.15;
   const double pa = atm.pressure_kpa / p_ref;
   const double tr = t / t_ref;
