@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "railnoise/analysis/analyze.hpp"
+#include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/config/units.hpp"
 #include "railnoise/core/error.hpp"
@@ -86,14 +88,33 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
     };
   const auto result = dynamics::simulate(pr.model, pr.settings, progress);
   const std::string dir = output::results_directory(pr.resolved, out);
-  output::write_run_results(dir, pr, result);
+  std::optional<acoustics::SoundResult> sound, reference;
+  if (pr.resolved.sound.enabled) {
+    sound = acoustics::compute_sound(pr, result);
+    print_warnings(sound->warnings);
+    if (pr.resolved.sound.compare_without_flats) {
+      config::Case smooth = pr.resolved;
+      smooth.vehicle.flats.clear();
+      const auto pr2 = dynamics::prepare_run(smooth);
+      if (!quiet) fmt::print(stderr, "railnoise: second run without the wheel flats\n");
+      reference = acoustics::compute_sound(pr2, dynamics::simulate(pr2.model, pr2.settings));
+    }
+  }
+  output::write_run_results(dir, pr, result, sound ? &*sound : nullptr, reference ? &*reference : nullptr);
+  if (sound)
+    for (const auto& rs : sound->receivers)
+      fmt::print("{} ({}): L_Aeq {:.1f} dB(A){}\n", rs.receiver.name, rs.model, rs.LAeq_dB,
+                 std::isfinite(rs.LAFmax_dB) ? fmt::format(", L_AFmax {:.1f} dB(A)", rs.LAFmax_dB) : std::string());
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const auto& w : result.wheels)
     fmt::print("{}: static {:.1f} kN, peak {:.1f} kN at x = {:.4f} m, min {:.1f} kN, contact lost {:.2f} ms\n",
                w.name, w.static_force_N / 1e3, w.peak_force_N / 1e3, w.x_at_peak_m, w.min_force_N / 1e3,
                1e3 * w.contact_loss_s);
-  fmt::print("results in {}/ (summary.json, time_history.csv, spectra.csv, case.resolved.toml); solver {:.2f} s, total {:.2f} s\n",
-             dir, result.wall_time_s, total);
+  fmt::print("results in {}/ (summary.json, time_history.csv, spectra.csv, case.resolved.toml{}); solver {:.2f} s, total {:.2f} s\n",
+             dir, sound ? std::string(reference ? ", sound.csv, sound_power.csv, radiation_efficiency.csv, passby_level.csv, sound_comparison.csv"
+                                                : ", sound.csv, sound_power.csv, radiation_efficiency.csv, passby_level.csv")
+                        : std::string(),
+             result.wall_time_s, total);
   return 0;
 }
 

@@ -125,15 +125,19 @@ std::string time_history_csv(const dynamics::PreparedRun& pr, const dynamics::In
 }
 
 void write_run_results(const std::string& dir, const dynamics::PreparedRun& pr,
-                       const dynamics::InteractionResult& r) {
+                       const dynamics::InteractionResult& r, const acoustics::SoundResult* sound,
+                       const acoustics::SoundResult* sound_without_defects) {
   write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(pr.resolved));
   write_file_atomic(dir + "/time_history.csv", time_history_csv(pr, r));
   write_file_atomic(dir + "/spectra.csv", spectra_csv(pr, r));
   nlohmann::json summary = run_summary(pr, r);
-  if (pr.resolved.sound.enabled) {
-    const auto sound = acoustics::compute_sound(pr, r);
-    write_sound_results(dir, sound);
-    summary["sound"] = sound_json(sound);
+  if (sound) {
+    write_sound_results(dir, *sound);
+    summary["sound"] = sound_json(*sound);
+    if (sound_without_defects) {
+      write_file_atomic(dir + "/sound_comparison.csv", sound_comparison_csv(*sound, *sound_without_defects));
+      summary["sound"]["without_defects"] = sound_json(*sound_without_defects)["receivers"];
+    }
   }
   write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
 }

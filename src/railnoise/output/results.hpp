@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/dynamics/frf.hpp"
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/dynamics/setup.hpp"
@@ -21,9 +22,12 @@ nlohmann::json run_summary(const dynamics::PreparedRun& pr, const dynamics::Inte
 std::string time_history_csv(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
 std::string frf_csv(const dynamics::FrfResult& r);
 
-// Writes case.resolved.toml, summary.json, time_history.csv and spectra.csv into dir.
+// Writes case.resolved.toml, summary.json, time_history.csv and spectra.csv into dir; with a
+// sound result also sound.csv, sound_power.csv, radiation_efficiency.csv, passby_level.csv and the
+// "sound" section of summary.json (and, given the run without flats, sound_comparison.csv).
 void write_run_results(const std::string& dir, const dynamics::PreparedRun& pr,
-                       const dynamics::InteractionResult& r);
+                       const dynamics::InteractionResult& r, const acoustics::SoundResult* sound = nullptr,
+                       const acoustics::SoundResult* sound_without_defects = nullptr);
 void write_frf_results(const std::string& dir, const dynamics::FrfResult& r);
 
 }  // namespace railnoise::output

@@ -94,6 +94,25 @@ nlohmann::json sound_json(const acoustics::SoundResult& s) {
           {"warnings", s.warnings}};
 }
 
+std::string sound_comparison_csv(const acoustics::SoundResult& with, const acoustics::SoundResult& without) {
+  std::string out = "# sound with the case's wheel flats and without them (same track, speed and receivers)\n"
+                    "receiver,model,component,band_nominal_Hz,band_centre_Hz,LpA_with_dBA,LpA_without_dBA,difference_dB\n";
+  for (std::size_t i = 0; i < with.receivers.size() && i < without.receivers.size(); ++i) {
+    const auto& a = with.receivers[i];
+    const auto& b = without.receivers[i];
+    for (std::size_t c = 0; c < a.components.size(); ++c)
+      for (std::size_t k = 0; k < with.bands.size(); ++k) {
+        const auto& band = with.bands.bands[k];
+        // the two runs have the same duration, hence the same bands
+        const double la = db(a.components[c].p2[k]) + a_weight(band);
+        const double lb = k < without.bands.size() ? db(b.components[c].p2[k]) + a_weight(band) : NAN;
+        fmt::format_to(std::back_inserter(out), "{},{},{},{},{:.6g},{:.3f},{:.3f},{:.3f}\n", a.receiver.name, a.model,
+                       a.components[c].component, band.label, band.centre, la, lb, la - lb);
+      }
+  }
+  return out;
+}
+
 void write_sound_results(const std::string& dir, const acoustics::SoundResult& s) {
   write_file_atomic(dir + "/sound.csv", sound_csv(s));
   write_file_atomic(dir + "/sound_power.csv", sound_power_csv(s));

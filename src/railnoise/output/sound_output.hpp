@@ -16,6 +16,8 @@ std::string sound_power_csv(const acoustics::SoundResult& s);
 std::string radiation_efficiency_csv(const acoustics::SoundResult& s);
 std::string passby_level_csv(const acoustics::SoundResult& s);
 nlohmann::json sound_json(const acoustics::SoundResult& s);
+// Per receiver, model, component and band: level with and without the defects, and the difference.
+std::string sound_comparison_csv(const acoustics::SoundResult& with, const acoustics::SoundResult& without);
 void write_sound_results(const std::string& dir, const acoustics::SoundResult& s);
 
 }  // namespace railnoise::output

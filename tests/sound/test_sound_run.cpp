@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Sound from a time-domain run: energy bounds, Parseval of the vibration field, and the seed 001
+// finding that a wheel flat raises the noise above ~250 Hz but hardly below.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "railnoise/acoustics/sound_model.hpp"
+#include "railnoise/config/case_io.hpp"
+
+using namespace railnoise;
+
+namespace {
+struct Run {
+  dynamics::PreparedRun pr;
+  dynamics::InteractionResult r;
+};
+Run run_flat_case(std::vector<std::string> sets, const char* start = "-0.4 m", const char* travel = "0.8 m") {
+  sets.insert(sets.end(), {std::string("run.start_position=\"") + start + "\"",
+                           std::string("run.travel_distance=\"") + travel + "\"",
+                           "run.max_frequency=\"5 kHz\"", "sound.enabled=true", "sound.compare_without_flats=false"});
+  const auto c = config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sets);
+  Run out{dynamics::prepare_run(c), {}};
+  out.r = dynamics::simulate(out.pr.model, out.pr.settings);
+  return out;
+}
+double band_level(const acoustics::ReceiverSound& rs, const signal::BandSet& bands, double lo, double hi) {
+  double s = 0;
+  for (std::size_t b = 0; b < bands.size(); ++b)
+    if (bands.bands[b].centre >= lo && bands.bands[b].centre <= hi) s += rs.components.back().p2[b];
+  EXPECT_GT(s, 0.0) << "no band between " << lo << " and " << hi << " Hz";
+  return 10 * std::log10(s / 4e-10);
+}
+}  // namespace
+
+TEST(SoundRun, VibrationFieldConservesEnergyBetweenTimeAndBands) {
+  const auto run = run_flat_case({});
+  const auto vf = acoustics::vibration_field(run.pr, run.r);
+  ASSERT_GT(vf.bands.size(), 10u);
+  ASSERT_EQ(vf.rail_ms.size(), run.r.field_rail_v.size());
+  // The bands hold part of each mean square (the rest lies below 2/T or above max_frequency),
+  // never more (Parseval of the periodogram).
+  EXPECT_LE(vf.rail_mean_square_in_bands, vf.rail_mean_square_total * (1 + 1e-9));
+  EXPECT_GT(vf.rail_mean_square_in_bands, 0.0);
+}
+
+TEST(SoundRun, RadiatedPowerStaysBelowTheMechanicalInput) {
+  const auto run = run_flat_case({"sound.both_rails=false"});
+  const auto s = acoustics::compute_sound(run.pr, run.r);
+  double W = 0;
+  for (std::size_t b = 0; b < s.bands.size(); ++b) W += s.power_rail_W[b] + s.power_sleepers_W[b];
+  EXPECT_GT(W, 0.0);
+  EXPECT_GT(s.track_input_power_W, 0.0);
+  EXPECT_LT(W, s.track_input_power_W);
+  // Every model and receiver gives finite levels; the total is the sum of the components.
+  for (const auto& rs : s.receivers) {
+    ASSERT_TRUE(std::isfinite(rs.LAeq_dB)) << rs.receiver.name << " " << rs.model;
+    for (std::size_t b = 0; b < s.bands.size(); ++b)
+      EXPECT_NEAR(rs.components[3].p2[b], rs.components[0].p2[b] + rs.components[1].p2[b] + rs.components[2].p2[b],
+                  1e-12 * rs.components[3].p2[b]);
+  }
+}
+
+// Seed 001 §5.1: the flat's effect is concentrated above 250 Hz; below it the noise is almost
+// unaffected.
+TEST(SoundRun, FlatRaisesTheNoiseAboveNotBelow250Hz) {
+  // 2 m of travel: T = 48 ms, bands from 50 Hz are resolved.
+  const auto with = run_flat_case({}, "-1 m", "2 m");
+  const auto without = run_flat_case({"vehicle.flats=[]"}, "-1 m", "2 m");
+  const auto a = acoustics::compute_sound(with.pr, with.r), b = acoustics::compute_sound(without.pr, without.r);
+  ASSERT_FALSE(a.receivers.empty());
+  const auto& ra = a.receivers[0];
+  const auto& rb = b.receivers[0];
+  EXPECT_LT(std::abs(band_level(ra, a.bands, 50, 125) - band_level(rb, b.bands, 50, 125)), 3.0);
+  EXPECT_GT(band_level(ra, a.bands, 500, 2000) - band_level(rb, b.bands, 500, 2000), 10.0);
+}
