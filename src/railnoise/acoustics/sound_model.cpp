@@ -138,15 +138,22 @@ SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::Inter
   bem2d::BandOptions bo;
   bo.cache_dir = so.bem_cache_dir;
   bo.solver.fluid = bem2d::Fluid{settings.air.density, settings.air.sound_speed};
-  const auto eff = bem2d::band_radiation_efficiency(polygon, bem2d::Motion::vertical, band_index, bo);
-  out.sigma_rail = eff.sigma_unit_amplitude;  // W' = rho c sigma P <v^2> for rigid vertical motion
-  out.rail_sigma_source = fmt::format("2D BEM of the {} section (perimeter {:.3f} m), vertical rigid motion, "
-                                      "no ground plane, mean of 3 frequencies per band",
-                                      section, perimeter);
+  if (so.rail_ground_distance_m) bo.solver.ground = bem2d::ground_below(polygon, *so.rail_ground_distance_m);
+  const auto eff = bem2d::band_radiation_efficiency(polygon, {bem2d::Motion::vertical, bem2d::Motion::lateral},
+                                                    band_index, bo);
+  out.sigma_rail = eff[0].sigma_unit_amplitude;  // W' = rho c sigma P <v^2> for rigid vertical motion
+  out.sigma_rail_lateral = eff[1].sigma_unit_amplitude;
+  out.rail_sigma_source = fmt::format(
+      "2D BEM of the {} section (perimeter {:.3f} m), rigid motion, normalised by the rigid-body velocity, {}, "
+      "mean of 3 frequencies per band",
+      section, perimeter,
+      so.rail_ground_distance_m ? fmt::format("rigid ground {:.3f} m below the foot", *so.rail_ground_distance_m)
+                                : std::string("no ground plane"));
   const RectangularPiston piston{so.sleeper_length_m, so.sleeper_width_m};
   out.sigma_sleeper = rectangular_piston_band_efficiencies(piston, vf.bands, settings.air);
   const WheelGeometry wheel_geo{pr.resolved.vehicle.wheel_radius_m, so.wheel_tread_width_m};
   out.sigma_wheel = wheel_band_efficiencies(wheel_geo, WheelModeFamily::radial, vf.bands, settings.air);
+  out.sigma_wheel_axial = wheel_band_efficiencies(wheel_geo, WheelModeFamily::axial, vf.bands, settings.air);
 
   // Sound power per source and band.
   const std::vector<double> rails = so.both_rails ? std::vector<double>{so.rail_y_m, -so.rail_y_m}

@@ -50,7 +50,8 @@ struct ReceiverSound {
 
 struct SoundResult {
   signal::BandSet bands;
-  std::vector<double> sigma_rail, sigma_sleeper, sigma_wheel;  // per band
+  std::vector<double> sigma_rail, sigma_sleeper, sigma_wheel;  // per band (the ones used)
+  std::vector<double> sigma_rail_lateral, sigma_wheel_axial;     // for reference (not excited: vertical model)
   std::string rail_sigma_source;
   std::vector<double> power_rail_W, power_sleepers_W, power_wheels_W;  // all rails, per band
   std::vector<ReceiverSound> receivers;

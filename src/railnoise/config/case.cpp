@@ -251,6 +251,9 @@ void SoundOptions::visit(FieldVisitor& v) {
   v.optional_quantity("frame_length", frame_length_s, kTime, positive(),
                       "frame of the pass-by level history; auto = max(10 ms, run time / 40)");
   v.text("bem_cache_dir", bem_cache_dir, {}, "folder for cached 2D BEM radiation efficiencies (\"\": memory only)");
+  v.optional_quantity("rail_ground_distance", rail_ground_distance_m, kLength, positive(),
+                      "rigid plane this far below the rail foot in the 2D BEM of the rail (image source); "
+                      "auto = none (free field)");
   v.boolean("compare_without_flats", compare_without_flats,
             "run the case a second time without its wheel flats and write sound_comparison.csv (seed 001 Figs. 10-13)");
 }

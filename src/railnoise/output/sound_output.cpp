@@ -50,11 +50,14 @@ std::string sound_power_csv(const acoustics::SoundResult& s) {
 std::string radiation_efficiency_csv(const acoustics::SoundResult& s) {
   std::string out = fmt::format("# radiation efficiency per band. rail: {}; sleepers: baffled rectangular piston; "
                                 "wheel: radial motion, pulsating sphere of the tread area\n"
-                                "band_nominal_Hz,band_centre_Hz,sigma_rail,sigma_sleeper,sigma_wheel\n",
+                                "# used: sigma_rail_vertical, sigma_sleeper, sigma_wheel_radial; the lateral and axial ones are "
+                                "for reference (the vertical model does not excite them)\n"
+                                "band_nominal_Hz,band_centre_Hz,sigma_rail_vertical,sigma_rail_lateral,sigma_sleeper,sigma_wheel_radial,sigma_wheel_axial\n",
                                 s.rail_sigma_source);
   for (std::size_t b = 0; b < s.bands.size(); ++b)
-    fmt::format_to(std::back_inserter(out), "{},{:.6g},{:.6e},{:.6e},{:.6e}\n", s.bands.bands[b].label,
-                   s.bands.bands[b].centre, s.sigma_rail[b], s.sigma_sleeper[b], s.sigma_wheel[b]);
+    fmt::format_to(std::back_inserter(out), "{},{:.6g},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", s.bands.bands[b].label,
+                   s.bands.bands[b].centre, s.sigma_rail[b], s.sigma_rail_lateral[b], s.sigma_sleeper[b], s.sigma_wheel[b],
+                   s.sigma_wheel_axial[b]);
   return out;
 }
 
