@@ -22,6 +22,7 @@
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/dynamics/setup.hpp"
 #include "railnoise/output/results.hpp"
+#include "railnoise/study/speed_study.hpp"
 
 namespace railnoise::app {
 extern const char* const kDefaultCaseToml;
@@ -70,6 +71,15 @@ void print_warnings(const std::vector<std::string>& ws) {
 int cmd_run(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets, bool quiet) {
   const auto t0 = std::chrono::steady_clock::now();
   const config::Case c = load_case(case_arg, sets);
+  if (!c.run.speeds_m_per_s.empty()) {
+    const std::string dir = output::results_directory(c, out);
+    const auto st = study::run_speed_study(c, dir, quiet);
+    for (const auto& s : st.series)
+      fmt::print("{} ({}): L = {:.2f} + {:.4f} V[km/h] dB(A), L = {:.2f} + {:.2f} lg V dB(A)\n", s.receiver, s.model,
+                 s.linear_kmh.intercept, s.linear_kmh.slope, s.log10.intercept, s.log10.slope);
+    fmt::print("results in {}/ (speed_study.csv, speed_study.json, one folder per speed)\n", dir);
+    return 0;
+  }
   auto pr = dynamics::prepare_run(c);
   print_warnings(pr.warnings);
   const double sim_time = pr.settings.dt_s * pr.settings.steps;

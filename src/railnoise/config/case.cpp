@@ -19,6 +19,10 @@ void RunOptions::visit(FieldVisitor& v) {
   v.optional_quantity("track_extension", track_extension_m, kLength, positive(),
                       "track beyond the travelled stretch on each side; auto = long enough that "
                       "waves reflected at the ends come back attenuated by at least 40 dB");
+  v.quantity_list("speeds", speeds_m_per_s, kSpeed, in_range(0, 150, false, true),
+                  "speed study: run the case at each of these speeds (e.g. [\"120 km/h\", \"160 km/h\"]) and "
+                  "write speed_study.csv with the levels and the fits L = a + b V and L = a + k lg V; each "
+                  "run in its own subfolder");
   v.text("scheme", scheme, {"newmark", "central_difference"},
          "time integration: newmark (average acceleration, unconditionally stable) or "
          "central_difference (explicit, lumped mass, seed 000's scheme)");

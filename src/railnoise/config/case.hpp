@@ -20,6 +20,7 @@ struct RunOptions {
   std::optional<double> time_step_s;          // auto: from max_frequency (and stability)
   std::optional<double> track_extension_m;    // auto: from the track decay rate
   std::string scheme = "newmark";             // newmark | central_difference
+  std::vector<double> speeds_m_per_s;         // speed study: one run per speed (empty: run.speed only)
   void visit(FieldVisitor& v);
 };
 
