@@ -110,7 +110,23 @@ void JointOptions::visit(FieldVisitor& v) {
   visit_table(v, "fishplate", fishplate, "fishplates over the joint");
 }
 
+void SlabOptions::visit(FieldVisitor& v) {
+  v.quantity("width", width_m, kLength, positive(), "slab width carried by one rail (half the slab)");
+  v.quantity("thickness", thickness_m, kLength, positive(), "slab thickness");
+  v.quantity("youngs_modulus", youngs_modulus_Pa, kPressure, positive(), "slab Young's modulus");
+  v.quantity("poisson_ratio", poisson_ratio, kDimensionless, in_range(-1, 0.5, false, false), "slab Poisson's ratio");
+  v.quantity("density", density_kg_per_m3, kDensity, positive(), "slab density");
+  v.quantity("layer_stiffness", layer_stiffness_N_per_m2, kPressure, positive(),
+             "resilient layer under the slab: stiffness per metre of (half) slab (N/m per m)");
+  v.quantity("layer_damping", layer_damping_N_s_per_m2, kDampingPerLength, non_negative(),
+             "resilient layer damping per metre of (half) slab");
+}
+
 void TrackOptions::visit(FieldVisitor& v) {
+  v.text("type", type, {"ballasted", "slab"},
+         "ballasted: pads, sleeper masses, ballast; slab: pads on a continuous concrete slab beam on a "
+         "resilient layer (support.sleeper_mass and ballast are then not used)");
+  visit_table(v, "slab", slab, "slab track (type = slab), values per rail");
   visit_table(v, "rail", rail, "rail section and material");
   v.quantity("sleeper_spacing", sleeper_spacing_m, kLength, in_range(0.1, 10), "sleeper spacing");
   v.quantity("sleeper_offset", sleeper_offset_m, kLength, any_value(), "x of sleeper k = 0");

@@ -75,7 +75,21 @@ struct JointOptions {
   void visit(FieldVisitor& v);
 };
 
+// Slab track (per rail: half the slab).
+struct SlabOptions {
+  double width_m = 1.3;             // half of a 2.6 m slab
+  double thickness_m = 0.2;
+  double youngs_modulus_Pa = 34.5e9;  // C40 concrete
+  double poisson_ratio = 0.2;
+  double density_kg_per_m3 = 2500;
+  double layer_stiffness_N_per_m2 = 1e8;   // resilient layer per metre of (half) slab
+  double layer_damping_N_s_per_m2 = 1e5;
+  void visit(FieldVisitor& v);
+};
+
 struct TrackOptions {
+  std::string type = "ballasted";  // ballasted | slab
+  SlabOptions slab;
   RailOptions rail;
   double sleeper_spacing_m = 0.6;
   double sleeper_offset_m = 0.3;  // x of sleeper k = 0

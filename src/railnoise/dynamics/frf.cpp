@@ -96,7 +96,14 @@ FrfResult compute_frf(const config::Case& input) {
   const double f_ballast = std::sqrt(sup.ballast_stiffness_N_per_m / (sup.sleeper_mass_kg + mr * s)) / (2 * std::numbers::pi);
   const double f_pad = std::sqrt(sup.pad_stiffness_N_per_m / (mr * s)) / (2 * std::numbers::pi);
   const double f_pp = track::analytic::pinned_pinned_frequency_timoshenko_Hz(beam, s);
-  r.resonances.push_back({"track on ballast", f_ballast, nearest(r.peaks_above_sleeper_Hz, f_ballast), names[0]});
+  if (c.track.type == "slab") {
+    const auto& so = c.track.slab;
+    const double f_slab = std::sqrt(so.layer_stiffness_N_per_m2 / (so.density_kg_per_m3 * so.width_m * so.thickness_m + mr)) /
+                          (2 * std::numbers::pi);
+    r.resonances.push_back({"slab on layer", f_slab, nearest(r.peaks_above_sleeper_Hz, f_slab), names[0]});
+  } else {
+    r.resonances.push_back({"track on ballast", f_ballast, nearest(r.peaks_above_sleeper_Hz, f_ballast), names[0]});
+  }
   r.resonances.push_back({"rail on pads", f_pad, nearest(r.peaks_above_sleeper_Hz, f_pad), names[0]});
   if (!r.peaks_mid_span_Hz.empty())
     r.resonances.push_back({"pinned-pinned", f_pp, nearest(r.peaks_mid_span_Hz, f_pp), names[1]});

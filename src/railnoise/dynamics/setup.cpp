@@ -222,6 +222,17 @@ TrackBuild build_track_layout(Case& c, double x_lo, double x_hi, bool lumped) {
   L.max_element_length_m = tb.element_length_m;
   L.lumped_mass = lumped;
   L.gravity_m_per_s2 = kGravity;
+  if (c.track.type == "slab") {
+    const auto& so = c.track.slab;
+    const double A = so.width_m * so.thickness_m, I = so.width_m * std::pow(so.thickness_m, 3) / 12.0;
+    const double G = so.youngs_modulus_Pa / (2 * (1 + so.poisson_ratio));
+    track::Slab slab;
+    slab.beam = track::BeamElementProperties{so.youngs_modulus_Pa * I, (5.0 / 6.0) * G * A, so.density_kg_per_m3 * A,
+                                             so.density_kg_per_m3 * I};
+    slab.layer_stiffness_N_per_m2 = so.layer_stiffness_N_per_m2;
+    slab.layer_damping_N_s_per_m2 = so.layer_damping_N_s_per_m2;
+    L.slab = slab;
+  }
   if (c.track.absorbing_ends) {
     L.absorbing_length_m = c.track.absorbing_length_m;
     L.absorbing_damping_N_s_per_m2 = c.track.absorbing_damping_N_s_per_m2;

@@ -90,16 +90,32 @@ void FeTrack::build_mesh() {
                                        TimoshenkoElement(f.beam, fish_node_x_[i + 1] - fish_node_x_[i])});
   }
 
+  if (layout_.slab) {
+    // Slab nodes at the rail nodes, except the rail ends at a gap (the slab runs under the gap).
+    for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
+      const double x = rail_node_x_[i];
+      const auto [a, b] = layout_.rail_pieces[rail_node_piece_[i]];
+      const bool gap_edge = (std::abs(x - a) < kTol && rail_node_piece_[i] > 0) ||
+                            (std::abs(x - b) < kTol && rail_node_piece_[i] + 1 < static_cast<int>(layout_.rail_pieces.size()));
+      if (!gap_edge) slab_node_x_.push_back(x);
+    }
+    for (int i = 0; i + 1 < static_cast<int>(slab_node_x_.size()); ++i)
+      slab_elements_.push_back(Element{i, i + 1, slab_node_x_[i], slab_node_x_[i + 1],
+                                       TimoshenkoElement(layout_.slab->beam, slab_node_x_[i + 1] - slab_node_x_[i])});
+  }
+
   // Number the degrees of freedom along x so that the matrices are banded.
   struct Owner {
     double x;
-    int kind;  // 0 rail node, 1 sleeper, 2 fishplate node
+    int kind;  // 0 rail node, 1 sleeper, 2 fishplate node, 3 slab node
     int id;
   };
   std::vector<Owner> owners;
   for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) owners.push_back({rail_node_x_[i], 0, i});
-  for (int i = 0; i < static_cast<int>(layout_.supports.size()); ++i)
-    owners.push_back({layout_.supports[i].x_m, 1, i});
+  if (!layout_.slab)
+    for (int i = 0; i < static_cast<int>(layout_.supports.size()); ++i)
+      owners.push_back({layout_.supports[i].x_m, 1, i});
+  for (int i = 0; i < static_cast<int>(slab_node_x_.size()); ++i) owners.push_back({slab_node_x_[i], 3, i});
   for (int i = 0; i < static_cast<int>(fish_node_x_.size()); ++i) owners.push_back({fish_node_x_[i], 2, i});
   std::stable_sort(owners.begin(), owners.end(), [](const Owner& p, const Owner& q) {
     return p.x < q.x - kTol || (std::abs(p.x - q.x) <= kTol && p.kind < q.kind);
@@ -109,6 +125,8 @@ void FeTrack::build_mesh() {
   fish_w_dof_.assign(fish_node_x_.size(), -1);
   fish_t_dof_.assign(fish_node_x_.size(), -1);
   sleeper_dofs_.assign(layout_.supports.size(), -1);
+  slab_w_dof_.assign(slab_node_x_.size(), -1);
+  slab_t_dof_.assign(slab_node_x_.size(), -1);
   int next = 0;
   for (const auto& o : owners) {
     if (o.kind == 0) {
@@ -116,12 +134,19 @@ void FeTrack::build_mesh() {
       rail_t_dof_[o.id] = next++;
     } else if (o.kind == 1) {
       sleeper_dofs_[o.id] = next++;
-    } else {
+    } else if (o.kind == 2) {
       fish_w_dof_[o.id] = next++;
       fish_t_dof_[o.id] = next++;
+    } else {
+      slab_w_dof_[o.id] = next++;
+      slab_t_dof_[o.id] = next++;
     }
   }
   n_dof_ = next;
+  if (layout_.slab)  // fastening k: the slab node under it
+    for (std::size_t s = 0; s < layout_.supports.size(); ++s)
+      for (std::size_t i = 0; i < slab_node_x_.size(); ++i)
+        if (std::abs(slab_node_x_[i] - layout_.supports[s].x_m) < kTol) sleeper_dofs_[s] = slab_w_dof_[i];
 }
 
 void FeTrack::assemble() {
@@ -158,6 +183,8 @@ void FeTrack::assemble() {
     widen({rail_w_dof_[e.node1], rail_t_dof_[e.node1], rail_w_dof_[e.node2], rail_t_dof_[e.node2]});
   for (const auto& e : fish_elements_)
     widen({fish_w_dof_[e.node1], fish_t_dof_[e.node1], fish_w_dof_[e.node2], fish_t_dof_[e.node2]});
+  for (const auto& e : slab_elements_)
+    widen({slab_w_dof_[e.node1], slab_t_dof_[e.node1], slab_w_dof_[e.node2], slab_t_dof_[e.node2]});
   for (std::size_t s = 0; s < support_node.size(); ++s) widen({rail_w_dof_[support_node[s]], sleeper_dofs_[s]});
   for (auto [r, f] : bolts) widen({rail_w_dof_[r], fish_w_dof_[f]});
   if (layout_.fishplate)
@@ -195,6 +222,17 @@ void FeTrack::assemble() {
   if (layout_.fishplate)
     for (const auto& e : fish_elements_)
       add_beam(e, fish_w_dof_, fish_t_dof_, layout_.fishplate->beam.rhoA, false);
+  if (layout_.slab) {
+    for (const auto& e : slab_elements_) add_beam(e, slab_w_dof_, slab_t_dof_, layout_.slab->beam.rhoA, false);
+    // Resilient layer: distributed spring and dashpot to the ground, lumped with tributary lengths.
+    const int ns = static_cast<int>(slab_node_x_.size());
+    for (int i = 0; i < ns; ++i) {
+      const double l = 0.5 * ((i > 0 ? slab_node_x_[i] - slab_node_x_[i - 1] : 0.0) +
+                              (i + 1 < ns ? slab_node_x_[i + 1] - slab_node_x_[i] : 0.0));
+      K_.add(slab_w_dof_[i], slab_w_dof_[i], layout_.slab->layer_stiffness_N_per_m2 * l);
+      C_.add(slab_w_dof_[i], slab_w_dof_[i], layout_.slab->layer_damping_N_s_per_m2 * l);
+    }
+  }
 
   auto spring = [&](SymmetricBandMatrix& A, int i, int j, double k) {
     A.add(i, i, k);
@@ -206,6 +244,7 @@ void FeTrack::assemble() {
     const int r = rail_w_dof_[support_node[s]], sl = sleeper_dofs_[s];
     spring(K_, r, sl, sp.pad_stiffness_N_per_m);
     spring(C_, r, sl, sp.pad_damping_N_s_per_m);
+    if (layout_.slab) continue;  // the pad ends on the slab
     K_.add(sl, sl, sp.ballast_stiffness_N_per_m);
     C_.add(sl, sl, sp.ballast_damping_N_s_per_m);
     M_.add(sl, sl, sp.sleeper_mass_kg);

@@ -35,12 +35,22 @@ struct Fishplate {
   double interface_stiffness_N_per_m2 = 0;
 };
 
+// Slab track: the fastenings (the supports' pads) join the rail to a continuous concrete slab beam
+// on a resilient layer (distributed spring + dashpot to the ground). The supports' sleeper mass and
+// ballast are not used; "sleeper" results are the slab's displacement under each fastening.
+struct Slab {
+  BeamElementProperties beam;                 // per rail (half the slab)
+  double layer_stiffness_N_per_m2 = 0;        // resilient layer per metre of slab
+  double layer_damping_N_s_per_m2 = 0;
+};
+
 // Plain description of the track to assemble.
 struct TrackLayout {
   RailSection rail;
   std::vector<std::pair<double, double>> rail_pieces;  // [x_begin, x_end] of each rail, sorted, disjoint
   std::vector<Support> supports;
   std::optional<Fishplate> fishplate;
+  std::optional<Slab> slab;
   double max_element_length_m = 0.1;
   bool lumped_mass = false;
   double gravity_m_per_s2 = 9.81;
@@ -111,6 +121,9 @@ class FeTrack {
   std::vector<int> fish_w_dof_, fish_t_dof_;
   std::vector<Element> fish_elements_;
   std::vector<int> sleeper_dofs_;
+  std::vector<double> slab_node_x_;
+  std::vector<int> slab_w_dof_, slab_t_dof_;
+  std::vector<Element> slab_elements_;
   SymmetricBandMatrix K_, M_, C_, K_rail_;
   std::vector<double> f_gravity_;
 };
