@@ -16,19 +16,19 @@
 namespace railnoise::roughness {
 
 namespace {
-// Wavelength band k is signal third-octave band x = k − 30 with Hz read as 10⁻³ m⁻¹.
+// Wavelength band k is signal third-octave band x = k − 30 with Hz read as m⁻¹ (1/λ).
 signal::Band wavenumber_band(int k) { return signal::make_band(signal::BandKind::third_octave, k - 30); }
 }  // namespace
 
-double band_centre_wavelength(int k) { return 1e3 / wavenumber_band(k).centre; }
+double band_centre_wavelength(int k) { return 1.0 / wavenumber_band(k).centre; }
 
 double band_nominal_wavelength(int k) {
-  // λ_k = 10^(−k/10) m is itself on the R10 grid: signal band −k − 30 in units of 10⁻³ m.
-  return 1e-3 * signal::nominal_frequency(signal::BandKind::third_octave, -k - 30);
+  // λ_k = 10^(−k/10) m is itself on the R10 grid: the centre of signal band −k − 30, read in m.
+  return signal::nominal_frequency(signal::BandKind::third_octave, -k - 30);
 }
 
-double band_lower_omega(int k) { return 2 * std::numbers::pi * 1e-3 * wavenumber_band(k).lower; }
-double band_upper_omega(int k) { return 2 * std::numbers::pi * 1e-3 * wavenumber_band(k).upper; }
+double band_lower_omega(int k) { return 2 * std::numbers::pi * wavenumber_band(k).lower; }
+double band_upper_omega(int k) { return 2 * std::numbers::pi * wavenumber_band(k).upper; }
 
 int band_for_wavelength(double wavelength, const std::string& key) {
   if (!std::isfinite(wavelength) || !(wavelength > 0))

@@ -4,7 +4,7 @@
 //
 // Wavelength band k (integer): centre wavenumber 1/λ = 10^(k/10) m⁻¹, edges 10^(±1/20) times
 // that, i.e. exact centre wavelength λ_k = 10^(−k/10) m (k = 10 ↔ 10 cm, k = 20 ↔ 1 cm,
-// k = 4 ↔ "40 cm" = 0.398 m). It is signal band x = k − 30 with Hz read as 10⁻³ m⁻¹. In angular
+// k = 4 ↔ "40 cm" = 0.398 m). It is signal band x = k − 30 with Hz read as m⁻¹. In angular
 // spatial frequency Ω = 2π/λ (rad/m) the band runs from 2π·10^(k/10 − 1/20) to 2π·10^(k/10 + 1/20).
 // Nominal labels (40, 31.5, 25, … cm) are the ISO 266 R10 numbers; computations use exact values.
 //

@@ -128,8 +128,8 @@ BandLevels profile_band_levels(const Profile& profile, int k_first, int k_last, 
                           "positions must be uniformly spaced for a spectral analysis");
   if (k_last < k_first)
     detail::input_error("bands", fmt::format("{} … {}", k_first, k_last), "the first band must not follow the last");
-  // Spatial frequency 1/λ in units of 10⁻³ m⁻¹ so that signal band x = k − 30 is wavelength band k.
-  const double fs = 1e3 / dx;
+  // Spatial frequency 1/λ (m⁻¹) as "Hz": signal band x = k − 30 is wavelength band k.
+  const double fs = 1.0 / dx;
   signal::WelchOptions w;
   w.segment_length = std::min(segment_length, n);
   w.overlap = 0.5;
