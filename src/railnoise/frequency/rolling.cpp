@@ -1,0 +1,302 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Frequency-domain rolling-noise interaction (docs/frequency.md §3-§5).
+#include "railnoise/frequency/rolling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+#include "railnoise/core/error.hpp"
+#include "railnoise/frequency/checks.hpp"
+#include "railnoise/frequency/decay.hpp"
+
+namespace railnoise::frequency {
+using detail::input_error;
+using detail::require_positive;
+
+namespace {
+constexpr cplx kI{0.0, 1.0};
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool is_discrete(const RailModel& m) { return std::holds_alternative<DiscreteTrack>(m); }
+
+const SupportProperties* sleeper_support(const RailModel& m) {
+  if (const auto* c = std::get_if<ContinuousTrack>(&m)) return c->support.single_layer ? nullptr : &c->support;
+  if (const auto* d = std::get_if<DiscreteTrack>(&m)) return d->support.single_layer ? nullptr : &d->support;
+  return nullptr;
+}
+
+WaveSum continuous_waves(const RailModel& m, double omega) {
+  if (const auto* c = std::get_if<ContinuousTrack>(&m)) return continuous_track_waves(*c, omega);
+  return slab_track_waves(std::get<SlabTrack>(m), omega);
+}
+
+void check_bands(const signal::BandSet& bands) {
+  if (bands.size() == 0) input_error("frequency.bands", 0.0, "at least one frequency band is needed");
+  for (const auto& b : bands.bands)
+    if (!(b.lower > 0.0) || !(b.upper > b.lower))
+      input_error("frequency.bands", b.centre, "band edges must satisfy 0 < f_1 < f_2");
+}
+}  // namespace
+
+ContactResponse contact_response(cplx aW, cplx aR, cplx aC, double omega) {
+  detail::require_omega(omega);
+  ContactResponse r{aW, aR, aC, 0.0, 0.0, 0.0};
+  const cplx sum = aW + aR + aC;
+  if (sum == cplx(0.0, 0.0) || !std::isfinite(std::abs(sum)))
+    throw NumericalError("contact force is unbounded: alpha_W + alpha_R + alpha_C = 0 (add damping)");
+  r.force_per_roughness = 1.0 / sum;
+  r.wheel_velocity = kI * omega * aW * r.force_per_roughness;
+  r.rail_velocity = kI * omega * aR * r.force_per_roughness;
+  return r;
+}
+
+cplx rail_point_receptance(const RailModel& rail, double omega, double x_force_m) {
+  if (const auto* d = std::get_if<DiscreteTrack>(&rail)) return discrete_point_receptance(*d, omega, x_force_m);
+  return continuous_waves(rail, omega).receptance(0.0);
+}
+
+InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const RailModel& rail,
+                                       const signal::BandSet& bands, const InteractionOptions& opt) {
+  check_bands(bands);
+  if (opt.points_per_band < 1)
+    input_error("frequency.points_per_band", opt.points_per_band, "must be >= 1");
+  const cplx aC = contact_receptance(kH);
+  const bool discrete = is_discrete(rail);
+  if (discrete && (opt.decay == DecaySource::propagating_wave || opt.decay == DecaySource::energy))
+    input_error("frequency.decay", opt.decay == DecaySource::energy ? "energy" : "propagating_wave",
+                "the discrete-support rail has no single wave; use en15461 (or automatic)");
+
+  const double L = bay_length_m(rail);
+  require_positive("track.bay_length", L);
+  std::vector<double> grid = opt.en15461_grid_bays.empty() ? en15461_standard_grid_bays() : opt.en15461_grid_bays;
+  std::vector<double> xg(grid.size());
+  for (std::size_t n = 0; n < grid.size(); ++n) xg[n] = grid[n] * L;
+  en15461_delta_x(xg);  // validates the grid
+
+  std::vector<double> load_x = {0.0};
+  if (const auto* d = std::get_if<DiscreteTrack>(&rail)) load_x = discrete_load_positions(*d);
+  // EN 15461: accelerometer at mid-bay x_0, hammer at x_0 + x_n (reciprocity: force at x_0).
+  const double x0 = discrete ? 0.5 * L : 0.0;
+  std::vector<double> x_resp(xg.size());
+  for (std::size_t n = 0; n < xg.size(); ++n) x_resp[n] = x0 + xg[n];
+
+  const SupportProperties* sleeper = sleeper_support(rail);
+  InteractionSpectra s;
+  s.bands = bands;
+  s.rail_model = rail_model_name(rail);
+  s.has_sleepers = sleeper != nullptr;
+  s.en15461_floor_dB_per_m = en15461_floor_dB_per_m(xg);
+  s.decay_used = opt.decay == DecaySource::automatic
+                     ? (discrete ? DecaySource::en15461 : DecaySource::propagating_wave)
+                     : opt.decay;
+
+  const int np = opt.points_per_band;
+  const double inv_np = 1.0 / np;
+  const double inv_nl = 1.0 / static_cast<double>(load_x.size());
+  for (const signal::Band& band : bands.bands) {
+    std::vector<double> f(np), F2(np, 0.0), W2(np, 0.0), R2(np, 0.0), bw(np, kNaN), be(np, kNaN), T2(np, 0.0);
+    std::vector<double> A2(xg.size(), 0.0);
+    for (int i = 0; i < np; ++i) {
+      f[i] = band.lower + (i + 0.5) * (band.upper - band.lower) * inv_np;
+      const double w = 2.0 * std::numbers::pi * f[i];
+      const cplx aW = wheel_receptance(wheel, w);
+      if (discrete) {
+        const auto& d = std::get<DiscreteTrack>(rail);
+        for (double xF : load_x) {
+          const ContactResponse c = contact_response(aW, discrete_point_receptance(d, w, xF), aC, w);
+          F2[i] += std::norm(c.force_per_roughness) * inv_nl;
+          W2[i] += std::norm(c.wheel_velocity) * inv_nl;
+          R2[i] += std::norm(c.rail_velocity) * inv_nl;
+        }
+        const std::vector<cplx> a = discrete_transfer_receptances(d, w, x0, x_resp);
+        for (std::size_t n = 0; n < a.size(); ++n) A2[n] += w * w * std::norm(a[n]) * inv_np;
+      } else {
+        const WaveSum ws = continuous_waves(rail, w);
+        const ContactResponse c = contact_response(aW, ws.receptance(0.0), aC, w);
+        F2[i] = std::norm(c.force_per_roughness);
+        W2[i] = std::norm(c.wheel_velocity);
+        R2[i] = std::norm(c.rail_velocity);
+        bw[i] = ws.propagating_decay_per_m();
+        be[i] = ws.energy_decay_per_m();
+        for (std::size_t n = 0; n < xg.size(); ++n)
+          A2[n] += w * w * std::norm(ws.receptance(xg[n])) * inv_np;
+      }
+      if (sleeper) T2[i] = std::norm(sleeper_transmissibility(*sleeper, w));
+    }
+    const double dr_en = en15461_decay_rate_dB_per_m(A2, xg);
+    // Band decay rates of the per-frequency betas, weighted as the field integral:
+    // DR_band = 8.686 sum |v0|^2 / sum (|v0|^2 / beta).
+    auto band_dr = [&](const std::vector<double>& beta) {
+      if (discrete) return kNaN;
+      double num = 0.0, den = 0.0;
+      for (int i = 0; i < np; ++i) {
+        if (!(beta[i] > 0.0)) return 0.0;
+        num += R2[i];
+        den += R2[i] / beta[i];
+      }
+      return decay_rate_dB_per_m_from_beta(num / den);
+    };
+    const double dr_w = band_dr(bw), dr_e = band_dr(be);
+    std::vector<double> beta(np);
+    double dr_used = 0.0;
+    switch (s.decay_used) {
+      case DecaySource::propagating_wave: beta = bw; dr_used = dr_w; break;
+      case DecaySource::energy: beta = be; dr_used = dr_e; break;
+      default:
+        std::fill(beta.begin(), beta.end(), beta_from_decay_rate(dr_en));
+        dr_used = dr_en;
+        break;
+    }
+    for (double b : beta)
+      if (!(b > 0.0))
+        input_error("track.loss_factor", band.label,
+                    "the rail vibration does not decay in this band (a lossless track): give the "
+                    "rail, pads or supports a loss factor or damping");
+    s.frequency_Hz.push_back(std::move(f));
+    s.force2.push_back(std::move(F2));
+    s.wheel_v2.push_back(std::move(W2));
+    s.rail_v2.push_back(std::move(R2));
+    s.beta_per_m.push_back(std::move(beta));
+    s.sleeper_T2.push_back(std::move(T2));
+    s.decay_rate_dB_per_m.push_back(dr_used);
+    s.decay_rate_wave_dB_per_m.push_back(dr_w);
+    s.decay_rate_energy_dB_per_m.push_back(dr_e);
+    s.decay_rate_en15461_dB_per_m.push_back(dr_en);
+  }
+  return s;
+}
+
+// --- Roughness ------------------------------------------------------------------------------------
+
+std::vector<double> roughness_ms_from_wavelength_bands(const RoughnessSpectrum& r, double V,
+                                                       const signal::BandSet& bands) {
+  require_positive("speed", V);
+  check_bands(bands);
+  if (r.wavelength_m.size() != r.level_dB.size() || r.wavelength_m.empty())
+    input_error("roughness", static_cast<double>(r.level_dB.size()),
+                "give one level per wavelength band (and at least one band)");
+  std::vector<std::pair<double, double>> pts;  // (lg lambda, level)
+  for (std::size_t i = 0; i < r.wavelength_m.size(); ++i) {
+    require_positive(fmt::format("roughness.wavelength[{}]", i), r.wavelength_m[i]);
+    if (!std::isfinite(r.level_dB[i])) input_error(fmt::format("roughness.level[{}]", i), r.level_dB[i], "must be finite");
+    pts.emplace_back(std::log10(r.wavelength_m[i]), r.level_dB[i]);
+  }
+  std::sort(pts.begin(), pts.end());
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (pts[i].first == pts[i - 1].first)
+      input_error("roughness.wavelength", std::pow(10.0, pts[i].first), "wavelengths must be distinct");
+  const double tol = std::log10(1.02);
+  std::vector<double> ms;
+  for (const auto& b : bands.bands) {
+    const double lg = std::log10(V / b.centre);
+    if (lg < pts.front().first - tol || lg > pts.back().first + tol)
+      input_error("roughness.wavelength", V / b.centre,
+                  fmt::format("band {} Hz at {:.4g} m/s needs the roughness at this wavelength, outside the "
+                              "spectrum's range [{:.4g}, {:.4g}] m",
+                              b.label, V, std::pow(10.0, pts.front().first), std::pow(10.0, pts.back().first)));
+    double level;
+    if (lg <= pts.front().first) level = pts.front().second;
+    else if (lg >= pts.back().first) level = pts.back().second;
+    else {
+      const auto hi = std::upper_bound(pts.begin(), pts.end(), std::make_pair(lg, -std::numeric_limits<double>::infinity()));
+      const auto lo = hi - 1;
+      const double t = (lg - lo->first) / (hi->first - lo->first);
+      level = lo->second + t * (hi->second - lo->second);
+    }
+    ms.push_back(1e-12 * std::pow(10.0, level / 10.0));
+  }
+  return ms;
+}
+
+std::vector<double> roughness_ms_from_psd(const std::function<double(double)>& S, double V,
+                                          const signal::BandSet& bands) {
+  require_positive("speed", V);
+  check_bands(bands);
+  if (!S) input_error("roughness.psd", "", "a PSD function is needed");
+  constexpr int N = 64;  // even: Simpson
+  std::vector<double> ms;
+  for (const auto& b : bands.bands) {
+    const double u1 = std::log(2.0 * std::numbers::pi * b.lower / V);
+    const double u2 = std::log(2.0 * std::numbers::pi * b.upper / V);
+    const double h = (u2 - u1) / N;
+    double sum = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const double Om = std::exp(u1 + k * h);
+      const double v = S(Om);
+      if (!(v >= 0.0) || !std::isfinite(v))
+        input_error("roughness.psd", v, fmt::format("the PSD at {} rad/m must be finite and >= 0", Om));
+      const double wk = (k == 0 || k == N) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+      sum += wk * v * Om;  // dOmega = Omega du
+    }
+    ms.push_back(sum * h / 3.0);
+  }
+  return ms;
+}
+
+// --- Output ---------------------------------------------------------------------------------------
+
+FrequencyDomainVibration frequency_domain_vibration(const InteractionSpectra& s,
+                                                    std::span<const double> r2,
+                                                    const FieldLayout& layout) {
+  const std::size_t nb = s.bands.size();
+  if (r2.size() != nb)
+    input_error("roughness", static_cast<double>(r2.size()),
+                fmt::format("one band mean square per frequency band is needed ({})", nb));
+  for (std::size_t b = 0; b < nb; ++b)
+    if (!(r2[b] >= 0.0) || !std::isfinite(r2[b]))
+      input_error(fmt::format("roughness[{}]", b), r2[b], "band mean squares must be finite and >= 0");
+  if (layout.wheel_x_m.empty()) input_error("field.wheels", 0.0, "at least one wheel position is needed");
+  if (!(layout.duration_s >= 0.0) || !std::isfinite(layout.duration_s))
+    input_error("field.duration", layout.duration_s, "must be a finite value >= 0");
+  if (layout.duration_s > 0.0) require_positive("field.speed", layout.speed_m_per_s);
+
+  FrequencyDomainVibration out;
+  out.bands = s.bands;
+  out.speed_m_per_s = layout.speed_m_per_s;
+  out.duration_s = layout.duration_s;
+  out.rail_x_m = layout.rail_x_m;
+  out.rail_dx_m = layout.rail_x_m.empty() ? std::vector<double>{} : tributary_lengths(layout.rail_x_m);
+  out.sleeper_x_m = layout.sleeper_x_m;
+  out.roughness_ms.assign(r2.begin(), r2.end());
+  out.decay_rate_dB_per_m = s.decay_rate_dB_per_m;
+  out.decay_rate_en15461_dB_per_m = s.decay_rate_en15461_dB_per_m;
+  out.contact_force_ms.assign(nb, 0.0);
+  out.rail_contact_ms.assign(nb, 0.0);
+  out.rail_line_integral.assign(nb, 0.0);
+  std::vector<double> wheel(nb, 0.0);
+  out.rail_ms.assign(layout.rail_x_m.size(), std::vector<double>(nb, 0.0));
+  out.sleeper_ms.assign(layout.sleeper_x_m.size(), std::vector<double>(nb, 0.0));
+
+  auto factor = [&](double beta, double x) {
+    double sum = 0.0;
+    for (double xw : layout.wheel_x_m)
+      sum += passby_field_factor(beta, x, xw, layout.speed_m_per_s, layout.duration_s);
+    return sum;
+  };
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::size_t np = s.frequency_Hz[b].size();
+    const double w = r2[b] / static_cast<double>(np);  // flat roughness PSD over the band
+    for (std::size_t i = 0; i < np; ++i) {
+      const double beta = s.beta_per_m[b][i];
+      const double v0 = w * s.rail_v2[b][i];
+      out.contact_force_ms[b] += w * s.force2[b][i];
+      wheel[b] += w * s.wheel_v2[b][i];
+      out.rail_contact_ms[b] += v0;
+      out.rail_line_integral[b] += v0 / beta;
+      for (std::size_t j = 0; j < layout.rail_x_m.size(); ++j)
+        out.rail_ms[j][b] += v0 * factor(beta, layout.rail_x_m[j]);
+      if (s.has_sleepers)
+        for (std::size_t k = 0; k < layout.sleeper_x_m.size(); ++k)
+          out.sleeper_ms[k][b] += v0 * s.sleeper_T2[b][i] * factor(beta, layout.sleeper_x_m[k]);
+    }
+  }
+  out.wheel_ms.assign(layout.wheel_x_m.size(), wheel);
+  for (std::size_t j = 0; j < out.rail_ms.size(); ++j)
+    for (double v : out.rail_ms[j]) out.rail_mean_square_in_bands += out.rail_dx_m[j] * v;
+  return out;
+}
+
+}  // namespace railnoise::frequency
