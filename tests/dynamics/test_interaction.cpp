@@ -154,3 +154,19 @@ TEST(Interaction, FlatImpactPeakForceConverges) {
                                 "track.element_length=\"0.05 m\""});
   EXPECT_NEAR(cd / half_h, 1.0, 0.01);
 }
+
+// The insulated joint (gap, fishplates tied along the fishing surfaces): the impact peak does not
+// depend on the mesh (8 vs 16 elements per bending wavelength).
+TEST(Interaction, JointImpactIsMeshIndependent) {
+  auto peak = [](const char* epw) {
+    const auto c = config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/insulated_joint_100kmh.toml",
+                                          {"run.start_position=\"-0.3 m\"", "run.travel_distance=\"0.6 m\"",
+                                           "sound.enabled=false",
+                                           std::string("track.elements_per_wavelength=") + epw});
+    const auto pr = prepare_run(c);
+    return simulate(pr.model, pr.settings).wheels[0].peak_force_N;
+  };
+  const double a = peak("8"), b = peak("16");
+  EXPECT_GT(a, 1.1 * 84366.0);
+  EXPECT_NEAR(a / b, 1.0, 0.01);
+}

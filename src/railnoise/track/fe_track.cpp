@@ -289,34 +289,6 @@ void FeTrack::assemble() {
         }
     }
   }
-  if (layout_.absorbing_length_m > 0) {
-    // Graded dashpots to the ground near the outer ends, lumped with tributary lengths.
-    const double La = layout_.absorbing_length_m, x0 = x_min(), x1 = x_max();
-    const int nn = static_cast<int>(rail_node_x_.size());
-    for (int i = 0; i < nn; ++i) {
-      const double x = rail_node_x_[i];
-      const double depth = std::max(La - (x - x0), La - (x1 - x)) / La;  // 1 at an end
-      if (depth <= 0) continue;
-      const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i];
-      const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i];
-      const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
-      C_.add(rail_w_dof_[i], rail_w_dof_[i], layout_.absorbing_damping_N_s_per_m2 * depth * depth * l);
-    }
-  }
-  if (layout_.fishplate && layout_.fishplate->interface_stiffness_N_per_m2 > 0) {
-    const double kf = layout_.fishplate->interface_stiffness_N_per_m2;
-    const int nf = static_cast<int>(fish_node_x_.size());
-    for (int i = 0; i < nf; ++i) {
-      const double left = i > 0 ? fish_node_x_[i] - fish_node_x_[i - 1] : 0.0;
-      const double right = i + 1 < nf ? fish_node_x_[i + 1] - fish_node_x_[i] : 0.0;
-      // Tributary length on the rail side only: not across the gap.
-      const int r = rail_node_at(fish_node_x_[i], "a fishplate node");
-      const auto [a, b] = layout_.rail_pieces[rail_node_piece_[r]];
-      const double l = 0.5 * ((fish_node_x_[i] - left >= a - kTol ? left : 0.0) +
-                              (fish_node_x_[i] + right <= b + kTol ? right : 0.0));
-      spring(K_, rail_w_dof_[r], fish_w_dof_[i], kf * l);
-    }
-  }
 }
 
 bool FeTrack::on_rail(double x) const {
