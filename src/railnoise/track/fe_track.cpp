@@ -311,27 +311,24 @@ RailPoint FeTrack::rail_point(double x) const {
                                                 s += fmt::format("{}[{:.4f}, {:.4f}] m", s.empty() ? "" : ", ", a, b);
                                               return s;
                                             }())});
+  return point_in(*it, static_cast<int>(it - rail_elements_.begin()), rail_w_dof_, rail_t_dof_, x);
+}
+
+RailPoint FeTrack::point_in(const Element& e, int index, const std::vector<int>& w_dofs,
+                            const std::vector<int>& t_dofs, double x) {
   RailPoint p;
-  p.element = static_cast<int>(it - rail_elements_.begin());
-  p.local_m = std::clamp(x - it->x1, 0.0, it->beam.length());
-  p.dofs = {rail_w_dof_[it->node1], rail_t_dof_[it->node1], rail_w_dof_[it->node2], rail_t_dof_[it->node2]};
-  p.shape = it->beam.deflection_shape(p.local_m);
-  p.local_compliance = it->beam.clamped_point_compliance(p.local_m);
+  p.element = index;
+  p.local_m = std::clamp(x - e.x1, 0.0, e.beam.length());
+  p.dofs = {w_dofs[e.node1], t_dofs[e.node1], w_dofs[e.node2], t_dofs[e.node2]};
+  p.shape = e.beam.deflection_shape(p.local_m);
+  p.local_compliance = e.beam.clamped_point_compliance(p.local_m);
   return p;
 }
 
 RailPoint FeTrack::fishplate_point(double x) const {
   for (std::size_t k = 0; k < fish_elements_.size(); ++k) {
     const auto& e = fish_elements_[k];
-    if (x >= e.x1 - kTol && x <= e.x2 + kTol) {
-      RailPoint p;
-      p.element = static_cast<int>(k);
-      p.local_m = std::clamp(x - e.x1, 0.0, e.beam.length());
-      p.dofs = {fish_w_dof_[e.node1], fish_t_dof_[e.node1], fish_w_dof_[e.node2], fish_t_dof_[e.node2]};
-      p.shape = e.beam.deflection_shape(p.local_m);
-      p.local_compliance = e.beam.clamped_point_compliance(p.local_m);
-      return p;
-    }
+    if (x >= e.x1 - kTol && x <= e.x2 + kTol) return point_in(e, static_cast<int>(k), fish_w_dof_, fish_t_dof_, x);
   }
   throw InputError(Diagnostic{"", 0, 0, "", fmt::format("x = {:.4f} m", x), "not on the fishplate"});
 }

@@ -110,6 +110,8 @@ class FeTrack {
   };
   void build_mesh();
   void assemble();
+  static RailPoint point_in(const Element& e, int index, const std::vector<int>& w_dofs,
+                            const std::vector<int>& t_dofs, double x);
 
   TrackLayout layout_;
   int n_dof_ = 0, kd_ = 0;
