@@ -96,7 +96,9 @@ TEST(En15461, ContinuousRailReproducesTheClosedForms) {
         const cplx k = eb_root_by_enumeration((t.rail.mass_per_length() * omega(f) * omega(f) - s) / EI);
         EXPECT_NEAR(dr_wave, 8.686 * std::abs(k.imag()), 1e-3 * dr_wave);
         // Propagating region (|Im k| << Re k, above ~1 kHz here): EN 15461 = 2 x 8.686 |Im k|.
-        if (f >= 1000.0) EXPECT_NEAR(dr / (2.0 * dr_wave), 1.0, 0.08) << f;
+        if (f >= 1000.0) {
+          EXPECT_NEAR(dr / (2.0 * dr_wave), 1.0, 0.08) << f;
+        }
       } else if (f >= 2500.0) {
         // Timoshenko rail: the near field fades at high frequency and EN 15461 ~ 8.686 |Im k_p|.
         EXPECT_NEAR(dr / dr_wave, 1.0, 0.05) << f;
