@@ -30,11 +30,18 @@ TEST(BundledCases, EveryCaseRunsShortened) {
     // Keep the part of the run around x = 0 (joint, flat impact), 0.25 m either side.
     const auto r = run_short(f.string(), {"run.start_position=\"-0.25 m\"", "run.travel_distance=\"0.5 m\"",
                                           "run.max_frequency=\"3 kHz\"", "run.time_step=\"auto\""});
-    const double weight = (c.vehicle.wheel_mass_kg + c.vehicle.sprung_mass_kg) * 9.81;
-    ASSERT_EQ(r.wheels.size(), 1u) << f;
-    EXPECT_NEAR(r.wheels[0].static_force_N / weight, 1.0, 1e-9) << f;
-    EXPECT_GT(r.wheels[0].peak_force_N, r.wheels[0].static_force_N) << f;
-    for (double F : r.wheels[0].force_N) ASSERT_TRUE(std::isfinite(F) && F >= 0.0) << f;
+    // Independent weight: wheel + sprung mass, or half the car + one bogie + four wheels per rail.
+    const double weight =
+        c.vehicle.model == "car"
+            ? 9.81 * (0.5 * c.vehicle.carbody_mass_kg + c.vehicle.bogie_mass_kg + 4 * c.vehicle.wheel_mass_kg)
+            : 9.81 * (c.vehicle.wheel_mass_kg + c.vehicle.sprung_mass_kg);
+    double total = 0;
+    for (const auto& w : r.wheels) {
+      total += w.static_force_N;
+      EXPECT_GT(w.peak_force_N, w.static_force_N) << f;
+      for (double F : w.force_N) ASSERT_TRUE(std::isfinite(F) && F >= 0.0) << f;
+    }
+    EXPECT_NEAR(total / weight, 1.0, 1e-9) << f;
   }
 }
 

@@ -74,3 +74,22 @@ TEST(SoundRun, FlatRaisesTheNoiseAboveNotBelow250Hz) {
   EXPECT_LT(std::abs(band_level(ra, a.bands, 50, 125) - band_level(rb, b.bands, 50, 125)), 3.0);
   EXPECT_GT(band_level(ra, a.bands, 500, 2000) - band_level(rb, b.bands, 500, 2000), 10.0);
 }
+
+// Rolling noise from synthesised roughness (FRA class 5 + Sato, the same profile: same seed)
+// rises close to 30 lg V (physics-and-standards §8: roughness-excited rolling noise ~30 log V):
+// between 20 and 40 dB per decade from 80 to 160 km/h.
+TEST(SoundRun, RollingNoiseRisesAbout30LogV) {
+  auto level = [](const char* speed) {
+    const auto c = config::read_case_file(
+        RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml",
+        {"vehicle.flats=[]", "track.irregularity=\"fra5\"", "track.roughness=\"sato\"", "run.max_frequency=\"5 kHz\"",
+         std::string("run.speed=\"") + speed + "\"", "run.start_position=\"-1 m\"", "run.travel_distance=\"2 m\"",
+         "sound.enabled=true", "sound.compare_without_flats=false", "sound.passby_model=false"});
+    const auto pr = dynamics::prepare_run(c);
+    const auto r = dynamics::simulate(pr.model, pr.settings);
+    return acoustics::compute_sound(pr, r).receivers.at(0).LAeq_dB;
+  };
+  const double slope = (level("160 km/h") - level("80 km/h")) / std::log10(2.0);
+  EXPECT_GT(slope, 20.0);
+  EXPECT_LT(slope, 40.0);
+}

@@ -143,6 +143,20 @@ void TrackOptions::visit(FieldVisitor& v) {
   visit_table(v, "joint", joint, "rail joint with gap, fishplates and running-surface geometry");
   v.text("roughness_csv", roughness_csv, {},
          "rail running-surface profile over the track: CSV with columns x (m) and z (m, up positive)");
+  v.text("irregularity", irregularity, {"none", "fra1", "fra2", "fra3", "fra4", "fra5", "fra6", "german_low", "german_high"},
+         "synthesised vertical track irregularity: US FRA class 1-6 (class 5 = seed 002's US V-class) or German "
+         "low/high disturbance (docs/roughness.md)");
+  v.text("roughness", roughness, {"none", "sato", "iso3095", "csv"},
+         "synthesised short-wave rail roughness: Sato (unverified constant), the ISO 3095 limit, or band levels "
+         "from roughness_levels_csv");
+  v.text("roughness_levels_csv", roughness_levels_csv, {},
+         "third-octave wavelength-band roughness levels: CSV with wavelength_mm (or wavelength_m) and level_dB (re 1 um)");
+  v.integer("roughness_seed", roughness_seed, in_range(0, 2e9), "seed of the random phases");
+  v.quantity("roughness_f_min", roughness_f_min_Hz, kFrequency, positive(),
+             "lowest excitation frequency: the synthesis spans wavelengths speed/max_frequency .. speed/f_min");
+  v.text("roughness_contact_filter", roughness_contact_filter, {"line", "none"},
+         "contact filter applied to the synthesised profile: the Hertzian line filter over the static contact "
+         "patch, or none");
   v.boolean("absorbing_ends", absorbing_ends,
             "non-reflecting track ends: graded dashpots from the rail to the ground over "
             "absorbing_length at each end (reflection measured in docs/validation.md); the automatic "

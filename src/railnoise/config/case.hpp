@@ -100,6 +100,13 @@ struct TrackOptions {
   std::vector<SupportOverride> support_overrides;
   JointOptions joint;
   std::string roughness_csv;  // rail running-surface profile (x, z) over the track
+  // Synthesised rail irregularity and roughness (random phases; reproducible from the seed).
+  std::string irregularity = "none";   // none | fra1 .. fra6 | german_low | german_high
+  std::string roughness = "none";      // none | sato | iso3095 | csv
+  std::string roughness_levels_csv;    // third-octave wavelength-band levels (roughness = csv)
+  int roughness_seed = 1;
+  double roughness_f_min_Hz = 20.0;    // longest synthesised wavelength = speed / f_min
+  std::string roughness_contact_filter = "line";  // line (Hertzian 2 J1(ka)/ka) | none
   bool absorbing_ends = false;
   double absorbing_length_m = 15.0;
   double absorbing_damping_N_s_per_m2 = 1e5;

@@ -10,6 +10,9 @@
 #include "railnoise/core/csv.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/excitation/rolling_circle.hpp"
+#include "railnoise/roughness/contact_filter.hpp"
+#include "railnoise/roughness/spectrum.hpp"
+#include "railnoise/roughness/synthesis.hpp"
 #include "railnoise/track/rail_section.hpp"
 
 namespace railnoise::dynamics {
@@ -298,6 +301,45 @@ TrackBuild build_track_layout(Case& c, double x_lo, double x_hi, bool lumped) {
   return tb;
 }
 
+// Synthesised irregularity + roughness over the travelled stretch (with margins), filtered by the
+// contact patch, added to the rail running surface.
+static void add_synthesised_roughness(PreparedRun& pr, Case& c, double x_lo, double x_hi) {
+  const auto& t = c.track;
+  if (t.irregularity == "none" && t.roughness == "none") return;
+  std::optional<roughness::Spectrum> spec;
+  auto add = [&](roughness::Spectrum s) { spec = spec ? roughness::combine(*spec, s) : s; };
+  if (t.irregularity.rfind("fra", 0) == 0) add(roughness::fra_spectrum(t.irregularity[3] - '0'));
+  if (t.irregularity == "german_low") add(roughness::german_spectrum(roughness::Disturbance::low));
+  if (t.irregularity == "german_high") add(roughness::german_spectrum(roughness::Disturbance::high));
+  if (t.roughness == "sato") add(roughness::sato_spectrum());
+  if (t.roughness == "iso3095") add(roughness::iso3095_limit_spectrum(true));
+  if (t.roughness == "csv") {
+    if (t.roughness_levels_csv.empty())
+      throw InputError(at_key(c, "track.roughness_levels_csv", "roughness = \"csv\" needs a file of band levels"));
+    add(roughness::band_spectrum(
+        roughness::read_band_levels_csv(resolve_path(c, t.roughness_levels_csv), "track.roughness_levels_csv")));
+  }
+  const double V = c.run.speed_m_per_s;
+  roughness::SynthesisOptions so;
+  so.range = roughness::wavelength_range(V, t.roughness_f_min_Hz, c.run.max_frequency_Hz);
+  const double margin = 0.2;  // beyond the wheels' stretch: room for the rolling-circle window and the filter
+  so.x0 = x_lo - margin;
+  so.length = std::max(x_hi - x_lo + 2 * margin, so.range.lambda_max);
+  so.seed = static_cast<std::uint64_t>(t.roughness_seed);
+  so.method = roughness::SynthesisMethod::inverse_fft;
+  Profile prof = roughness::synthesise(*spec, so);
+  if (t.roughness_contact_filter == "line") {
+    const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
+    const double a = contact::hertz_patch(pr.hertz, P0).semi_axis_rolling_m;
+    prof = roughness::apply(roughness::ContactFilter{roughness::LineFilter{a}}, prof);
+  }
+  pr.rail_surface.add_profile(prof.x, prof.z);
+  pr.warnings.push_back(fmt::format("synthesised rail roughness: wavelengths {:.4f} .. {:.3f} m (speed / {:.0f} Hz .. "
+                                    "speed / {:.0f} Hz), seed {}, contact filter {}",
+                                    so.range.lambda_min, so.range.lambda_max, c.run.max_frequency_Hz,
+                                    t.roughness_f_min_Hz, t.roughness_seed, t.roughness_contact_filter));
+}
+
 PreparedRun prepare_run(const Case& input) {
   if (auto problems = validate_case(input); !problems.empty()) throw InputError(problems);
   PreparedRun pr;
@@ -354,6 +396,7 @@ PreparedRun prepare_run(const Case& input) {
                                         prof.x.front(), prof.x.back(), x_lo, x_hi));
     pr.rail_surface.add_profile(prof.x, prof.z);
   }
+  add_synthesised_roughness(pr, c, x_lo, x_hi);
   const double R = c.vehicle.wheel_radius_m;
   for (std::size_t w = 0; w < V.wheel_dofs.size(); ++w) {
     excitation::WheelSurface ws(R);
