@@ -21,6 +21,8 @@
 #include "railnoise/dynamics/frf.hpp"
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/dynamics/setup.hpp"
+#include "railnoise/frequency/case_model.hpp"
+#include "railnoise/output/sound_output.hpp"
 #include "railnoise/output/results.hpp"
 #include "railnoise/study/speed_study.hpp"
 
@@ -82,6 +84,18 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
   }
   auto pr = dynamics::prepare_run(c);
   print_warnings(pr.warnings);
+  if (pr.resolved.run.domain == "frequency") {
+    const auto cs = frequency::case_spectra(pr);
+    const auto fdv = frequency::case_vibration(pr, cs);
+    const auto sound = acoustics::compute_sound(pr, acoustics::vibration_field(fdv));
+    const std::string dir = output::results_directory(pr.resolved, out);
+    output::write_frequency_results(dir, pr, fdv, sound);
+    for (const auto& rs : sound.receivers)
+      fmt::print("{} ({}): L_Aeq {:.1f} dB(A)\n", rs.receiver.name, rs.model, rs.LAeq_dB);
+    fmt::print("frequency-domain model ({}); results in {}/ (summary.json, sound.csv, sound_power.csv, "
+               "radiation_efficiency.csv, case.resolved.toml)\n", cs.spectra.rail_model, dir);
+    return 0;
+  }
   const double sim_time = pr.settings.dt_s * pr.settings.steps;
   if (!quiet)
     fmt::print(stderr, "railnoise: {}: {} steps of {:.3g} s ({} scheme), {} DOFs, {} rail elements\n",

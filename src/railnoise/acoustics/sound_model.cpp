@@ -65,6 +65,9 @@ double a_weighted_level(const std::vector<double>& p2, const signal::BandSet& ba
 
 }  // namespace
 
+SoundResult compute_sound_impl(const dynamics::PreparedRun& pr, const VibrationField& vf,
+                               const dynamics::InteractionResult* run);
+
 std::vector<Receiver> case_receivers(const config::Case& c) {
   std::vector<Receiver> out;
   const auto& s = c.sound;
@@ -105,11 +108,34 @@ VibrationField vibration_field(const dynamics::PreparedRun& pr, const dynamics::
   return f;
 }
 
+VibrationField vibration_field(const frequency::FrequencyDomainVibration& f) {
+  VibrationField v;
+  v.bands = f.bands;
+  v.duration_s = f.duration_s;
+  v.rail_x_m = f.rail_x_m;
+  v.rail_dx_m = f.rail_dx_m;
+  v.rail_ms = f.rail_ms;
+  v.sleeper_x_m = f.sleeper_x_m;
+  v.sleeper_ms = f.sleeper_ms;
+  v.wheel_ms = f.wheel_ms;
+  v.rail_mean_square_in_bands = f.rail_mean_square_in_bands;
+  v.rail_mean_square_total = f.rail_mean_square_in_bands;
+  return v;
+}
+
 SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r) {
+  return compute_sound_impl(pr, vibration_field(pr, r), &r);
+}
+
+SoundResult compute_sound(const dynamics::PreparedRun& pr, const VibrationField& vf) {
+  return compute_sound_impl(pr, vf, nullptr);
+}
+
+SoundResult compute_sound_impl(const dynamics::PreparedRun& pr, const VibrationField& vf,
+                               const dynamics::InteractionResult* run) {
   const auto& c = pr.resolved;
   const auto& so = c.sound;
   SoundResult out;
-  const VibrationField vf = vibration_field(pr, r);
   out.bands = vf.bands;
   const std::size_t nb = vf.bands.size();
   if (nb == 0) {
@@ -176,7 +202,7 @@ SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::Inter
   }
 
   // Power delivered to the track by the contact forces.
-  for (const auto& w : r.wheels) {
+  for (const auto& w : run ? run->wheels : std::vector<dynamics::WheelHistory>{}) {
     double s = 0;
     for (std::size_t i = 0; i < w.force_N.size(); ++i) s += w.force_N[i] * w.rail.v[i];
     out.track_input_power_W += s / static_cast<double>(std::max<std::size_t>(1, w.force_N.size()));
@@ -190,8 +216,8 @@ SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::Inter
   out.frame_length_s = so.frame_length_s.value_or(std::max(0.01, T / 40.0));
   const double fs = vf.sampling_rate_Hz;
   const std::size_t frame_n = std::max<std::size_t>(8, static_cast<std::size_t>(std::round(out.frame_length_s * fs)));
-  const std::size_t frames = r.t_s.size() / frame_n;
-  if (frames == 0) out.warnings.push_back("the run is shorter than one frame of the pass-by history");
+  const std::size_t frames = run ? run->t_s.size() / frame_n : 0;
+  if (run && frames == 0) out.warnings.push_back("the run is shorter than one frame of the pass-by history");
 
   for (const auto& rec : receivers) {
     if (so.efficiency_model) {
@@ -218,12 +244,13 @@ SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::Inter
       // Wheel transfers at 16 positions along each wheel's path: their mean for the time average,
       // the nearest one for each frame of the history.
       constexpr int kPath = 16;
-      std::vector<std::vector<double>> Tw(r.wheels.size(), std::vector<double>(nb, 0.0));
-      std::vector<std::vector<std::vector<double>>> Tw_path(r.wheels.size());
-      for (std::size_t w = 0; w < r.wheels.size(); ++w) {
-        const auto& xs = r.wheels[w].x_wheel_m;
+      const std::size_t nwheels = vf.wheel_ms.size();
+      std::vector<std::vector<double>> Tw(nwheels, std::vector<double>(nb, 0.0));
+      std::vector<std::vector<std::vector<double>>> Tw_path(nwheels);
+      for (std::size_t w = 0; w < nwheels; ++w) {
         for (int q = 0; q < kPath; ++q) {
-          const double x = xs[std::min(xs.size() - 1, static_cast<std::size_t>((q + 0.5) / kPath * xs.size()))];
+          const double x = pr.settings.lead_start_x_m - pr.vehicle.wheel_offset_m[w] +
+                           pr.settings.speed_m_per_s * T * (q + 0.5) / kPath;
           std::vector<double> tq(nb);
           for (std::size_t b = 0; b < nb; ++b) {
             tq[b] = wheel_transfer(x, b);
@@ -250,7 +277,8 @@ SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::Inter
       // the frame mean squares gives L_AFmax.
       const double tau = 0.125, decay = std::exp(-out.frame_length_s / tau);
       double fast = 0, lafmax = -std::numeric_limits<double>::infinity();
-      for (std::size_t fr = 0; fr < frames; ++fr) {
+      for (std::size_t fr = 0; run && fr < frames; ++fr) {
+        const auto& r = *run;
         const std::size_t i0 = fr * frame_n;
         auto seg = [&](const std::vector<double>& v) {
           return band_ms(std::vector<double>(v.begin() + i0, v.begin() + i0 + frame_n), fs, vf.bands);
@@ -279,7 +307,7 @@ SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::Inter
         rs.history_t_s.push_back(r.t_s[i0 + frame_n / 2]);
         rs.history_LA_dB.push_back(signal::level_db(pa, signal::reference::pressure));
       }
-      rs.LAFmax_dB = lafmax;
+      rs.LAFmax_dB = run ? lafmax : std::numeric_limits<double>::quiet_NaN();
       out.receivers.push_back(std::move(rs));
     }
     if (so.passby_model) {

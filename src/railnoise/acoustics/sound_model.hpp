@@ -15,6 +15,7 @@
 #include "railnoise/acoustics/propagation/geometry.hpp"
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/dynamics/setup.hpp"
+#include "railnoise/frequency/rolling.hpp"
 #include "railnoise/signal/bands.hpp"
 
 namespace railnoise::acoustics {
@@ -33,6 +34,8 @@ struct VibrationField {
   double rail_mean_square_in_bands = 0;              // the same, summed over the bands
 };
 VibrationField vibration_field(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
+// The same field from the frequency-domain model.
+VibrationField vibration_field(const frequency::FrequencyDomainVibration& f);
 
 struct ComponentLevels {
   std::string component;          // rail, sleepers, wheel, total
@@ -61,6 +64,9 @@ struct SoundResult {
 };
 
 SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
+// From a vibration field alone (e.g. the frequency-domain model): no pass-by history, no L_AFmax,
+// no input power. The wheels move from their start positions at the run's speed for T.
+SoundResult compute_sound(const dynamics::PreparedRun& pr, const VibrationField& vf);
 
 // The receivers a case asks for (presets and its own list).
 std::vector<Receiver> case_receivers(const config::Case& c);

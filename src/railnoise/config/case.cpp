@@ -23,6 +23,9 @@ void RunOptions::visit(FieldVisitor& v) {
                   "speed study: run the case at each of these speeds (e.g. [\"120 km/h\", \"160 km/h\"]) and "
                   "write speed_study.csv with the levels and the fits L = a + b V and L = a + k lg V; each "
                   "run in its own subfolder");
+  v.text("domain", domain, {"time", "frequency"},
+         "time: the nonlinear time-domain engine (impacts, roughness); frequency: the linear frequency-domain "
+         "rolling-noise model (receptances, roughness, contact filter; docs/frequency.md), same outputs of sound");
   v.text("scheme", scheme, {"newmark", "central_difference"},
          "time integration: newmark (average acceleration, unconditionally stable) or "
          "central_difference (explicit, lumped mass, seed 000's scheme)");

@@ -21,6 +21,7 @@ struct RunOptions {
   std::optional<double> track_extension_m;    // auto: from the track decay rate
   std::string scheme = "newmark";             // newmark | central_difference
   std::vector<double> speeds_m_per_s;         // speed study: one run per speed (empty: run.speed only)
+  std::string domain = "time";                // time | frequency (rolling noise from roughness)
   void visit(FieldVisitor& v);
 };
 

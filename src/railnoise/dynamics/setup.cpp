@@ -396,7 +396,11 @@ PreparedRun prepare_run(const Case& input) {
                                         prof.x.front(), prof.x.back(), x_lo, x_hi));
     pr.rail_surface.add_profile(prof.x, prof.z);
   }
-  add_synthesised_roughness(pr, c, x_lo, x_hi);
+  const bool frequency_domain = c.run.domain == "frequency";
+  if (frequency_domain && (!c.vehicle.flats.empty() || c.track.joint.enabled))
+    pr.warnings.push_back("run.domain = \"frequency\" is a linear rolling-noise model: the wheel flats and the "
+                          "joint are ignored (use the time domain for impacts)");
+  if (!frequency_domain) add_synthesised_roughness(pr, c, x_lo, x_hi);
   const double R = c.vehicle.wheel_radius_m;
   for (std::size_t w = 0; w < V.wheel_dofs.size(); ++w) {
     excitation::WheelSurface ws(R);
@@ -459,7 +463,7 @@ PreparedRun prepare_run(const Case& input) {
   S.lead_start_x_m = c.run.start_position_m;
   S.steps = static_cast<std::size_t>(std::ceil(c.run.travel_distance_m / (c.run.speed_m_per_s * dt) - 1e-9));
   S.record_every = c.output.sample_every;
-  for (std::size_t w = 0; w < V.wheel_dofs.size(); ++w) {
+  for (std::size_t w = 0; w < V.wheel_dofs.size() && !frequency_domain; ++w) {
     excitation::RollingCircle rc(pr.rail_surface, pr.wheel_surfaces[w], c.vehicle.flat_reference_x_m);
     pr.model.trajectories.push_back(excitation::sample_trajectory(
         rc, c.run.start_position_m - V.wheel_offset_m[w], c.run.speed_m_per_s * dt, S.steps + 1));
@@ -494,7 +498,7 @@ PreparedRun prepare_run(const Case& input) {
   }
   if (!problems.empty()) throw InputError(problems);
   // Vibration field for sound radiation: rail points every field_spacing, and every sleeper.
-  if (c.sound.enabled) {
+  if (c.sound.enabled || frequency_domain) {
     const double dxf = c.sound.field_spacing_m.value_or(0.5 * c.track.sleeper_spacing_m);
     c.sound.field_spacing_m = dxf;
     for (double x = T.x_min() + 0.5 * dxf; x < T.x_max(); x += dxf)

@@ -8,6 +8,9 @@
 
 #include "railnoise/core/error.hpp"
 #include "railnoise/dynamics/setup.hpp"
+#include "railnoise/frequency/case_model.hpp"
+#include "railnoise/output/sound_output.hpp"
+#include <optional>
 #include "railnoise/output/results.hpp"
 #include "railnoise/signal/weighting.hpp"
 
@@ -46,19 +49,27 @@ SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, bool q
     throw InputError(Diagnostic{c.source_file, 0, 0, "run.speeds", "",
                                 "a speed study reports sound levels: set sound.enabled = true"});
   SpeedStudy st;
+  std::optional<frequency::CaseSpectra> spectra;  // frequency domain: speed independent, once
   for (double v : c.run.speeds_m_per_s) {
     config::Case ci = c;
     ci.run.speed_m_per_s = v;
     ci.run.speeds_m_per_s.clear();
     const auto pr = dynamics::prepare_run(ci);
     if (!quiet) fmt::print(stderr, "railnoise: speed study: {:.1f} km/h\n", v * 3.6);
-    const auto r = dynamics::simulate(pr.model, pr.settings);
     SpeedPoint p;
     p.speed_m_per_s = v;
     p.directory = fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
-    p.sound = acoustics::compute_sound(pr, r);
-    p.peak_force_N = r.wheels.empty() ? 0.0 : r.wheels[0].peak_force_N;
-    output::write_run_results(p.directory, pr, r, &p.sound);
+    if (ci.run.domain == "frequency") {
+      if (!spectra) spectra = frequency::case_spectra(pr);
+      const auto fdv = frequency::case_vibration(pr, *spectra);
+      p.sound = acoustics::compute_sound(pr, acoustics::vibration_field(fdv));
+      output::write_frequency_results(p.directory, pr, fdv, p.sound);
+    } else {
+      const auto r = dynamics::simulate(pr.model, pr.settings);
+      p.sound = acoustics::compute_sound(pr, r);
+      p.peak_force_N = r.wheels.empty() ? 0.0 : r.wheels[0].peak_force_N;
+      output::write_run_results(p.directory, pr, r, &p.sound);
+    }
     st.points.push_back(std::move(p));
   }
   if (st.points.empty()) return st;

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "railnoise/frequency/case_model.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "railnoise/core/csv.hpp"
+#include "railnoise/core/error.hpp"
+#include "railnoise/roughness/bands.hpp"
+#include "railnoise/roughness/contact_filter.hpp"
+#include "railnoise/roughness/spectrum.hpp"
+
+namespace railnoise::frequency {
+
+namespace {
+
+RailModel rail_model(const dynamics::PreparedRun& pr) {
+  const auto& c = pr.resolved;
+  const auto beam = dynamics::analytic_beam(pr.rail);
+  const auto sup = dynamics::analytic_support(c.track.support);
+  if (c.track.type == "slab") {
+    // The slab model takes loss factors: the viscous pad and layer dampers are converted at 500 Hz
+    // (eta = omega c / k), a documented approximation.
+    const double w = 2 * std::numbers::pi * 500.0, s = c.track.sleeper_spacing_m;
+    const auto& so = c.track.slab;
+    SlabTrack t;
+    t.rail = beam;
+    t.pad_stiffness_N_per_m2 = c.track.support.pad_stiffness_N_per_m / s;
+    t.pad_loss_factor = w * c.track.support.pad_damping_N_s_per_m / c.track.support.pad_stiffness_N_per_m;
+    t.slab_bending_stiffness_N_m2 = so.youngs_modulus_Pa * so.width_m * std::pow(so.thickness_m, 3) / 12.0;
+    t.slab_mass_per_m_kg = so.density_kg_per_m3 * so.width_m * so.thickness_m;
+    t.layer_stiffness_N_per_m2 = so.layer_stiffness_N_per_m2;
+    t.layer_loss_factor = w * so.layer_damping_N_s_per_m2 / so.layer_stiffness_N_per_m2;
+    t.fastener_spacing_m = s;
+    return t;
+  }
+  DiscreteTrack t;
+  t.rail = beam;
+  t.support = sup;
+  t.sleeper_spacing_m = c.track.sleeper_spacing_m;
+  t.position = LoadPosition::span_averaged;
+  return t;
+}
+
+roughness::Spectrum case_roughness(const dynamics::PreparedRun& pr) {
+  const auto& t = pr.resolved.track;
+  std::optional<roughness::Spectrum> spec;
+  auto add = [&](roughness::Spectrum s) { spec = spec ? roughness::combine(*spec, s) : s; };
+  if (t.irregularity.rfind("fra", 0) == 0) add(roughness::fra_spectrum(t.irregularity[3] - '0'));
+  if (t.irregularity == "german_low") add(roughness::german_spectrum(roughness::Disturbance::low));
+  if (t.irregularity == "german_high") add(roughness::german_spectrum(roughness::Disturbance::high));
+  if (t.roughness == "sato") add(roughness::sato_spectrum());
+  if (t.roughness == "iso3095") add(roughness::iso3095_limit_spectrum(true));
+  if (t.roughness == "csv") add(roughness::band_spectrum(roughness::read_band_levels_csv(t.roughness_levels_csv, "track.roughness_levels_csv")));
+  if (!spec) {
+    const auto loc = pr.resolved.locate("track.roughness");
+    throw InputError(Diagnostic{loc.file, loc.line, loc.column, "track.roughness", "\"none\"",
+                                "the frequency-domain model is excited by roughness: set track.irregularity and/or "
+                                "track.roughness"});
+  }
+  return *spec;
+}
+
+}  // namespace
+
+CaseSpectra case_spectra(const dynamics::PreparedRun& pr) {
+  const auto& c = pr.resolved;
+  CaseSpectra cs;
+  cs.bands = signal::make_band_set(signal::BandKind::third_octave, 50.0, c.run.max_frequency_Hz);
+  WheelModel wheel{c.vehicle.wheel_mass_kg, {}};
+  const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
+  const double kH = linearised_contact_stiffness(pr.hertz, P0);
+  cs.spectra = interaction_spectra(wheel, kH, rail_model(pr), cs.bands);
+  return cs;
+}
+
+FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const CaseSpectra& s) {
+  const auto& c = pr.resolved;
+  const double V = c.run.speed_m_per_s;
+  const auto spec = case_roughness(pr);
+  std::vector<double> r2 = roughness_ms_from_psd([&](double W) { return spec.psd(W); }, V, s.bands);
+  if (c.track.roughness_contact_filter == "line") {
+    const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
+    const double a = contact::hertz_patch(pr.hertz, P0).semi_axis_rolling_m;
+    for (std::size_t b = 0; b < s.bands.size(); ++b) {
+      const double k1 = 2 * std::numbers::pi * s.bands.bands[b].lower / V;
+      const double k2 = 2 * std::numbers::pi * s.bands.bands[b].upper / V;
+      r2[b] *= roughness::hertz_line_power_gain(k1, k2, a);
+    }
+  }
+  FieldLayout L;
+  L.rail_x_m = pr.model.field_rail_x_m;
+  for (const auto& sp : pr.track->layout().supports) L.sleeper_x_m.push_back(sp.x_m);
+  L.wheel_x_m.clear();
+  for (double off : pr.vehicle.wheel_offset_m) L.wheel_x_m.push_back(c.run.start_position_m - off);
+  L.speed_m_per_s = V;
+  L.duration_s = c.run.travel_distance_m / V;
+  return frequency_domain_vibration(s.spectra, r2, L);
+}
+
+}  // namespace railnoise::frequency

@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The frequency-domain rolling-noise model of a case (run.domain = "frequency"): wheel, contact
+// spring and rail receptances from the case's vehicle and track, the combined roughness from
+// track.irregularity / track.roughness with the Hertzian line filter, and the vibration field on
+// the same points as the time-domain run.
+#pragma once
+
+#include "railnoise/dynamics/setup.hpp"
+#include "railnoise/frequency/rolling.hpp"
+
+namespace railnoise::frequency {
+
+struct CaseSpectra {
+  InteractionSpectra spectra;   // speed independent (reuse over a speed study)
+  signal::BandSet bands;
+};
+
+// Receptances of the case (bands: third octaves from 50 Hz to run.max_frequency).
+CaseSpectra case_spectra(const dynamics::PreparedRun& pr);
+
+// Vibration at the case's speed over its travel time, with the case's roughness.
+FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const CaseSpectra& s);
+
+}  // namespace railnoise::frequency
