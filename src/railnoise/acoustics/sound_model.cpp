@@ -175,7 +175,12 @@ SoundResult compute_sound_impl(const dynamics::PreparedRun& pr, const VibrationF
       section, perimeter,
       so.rail_ground_distance_m ? fmt::format("rigid ground {:.3f} m below the foot", *so.rail_ground_distance_m)
                                 : std::string("no ground plane"));
-  const RectangularPiston piston{so.sleeper_length_m, so.sleeper_width_m};
+  // Slab track: the slab radiates, one strip (fastening spacing x half the slab width) per
+  // fastening, with the slab's velocity under the fastening; ballasted: half sleepers.
+  const bool slab = c.track.type == "slab";
+  const RectangularPiston piston = slab ? RectangularPiston{c.track.slab.width_m, c.track.sleeper_spacing_m}
+                                        : RectangularPiston{so.sleeper_length_m, so.sleeper_width_m};
+  const char* sleeper_component = slab ? "slab" : "sleepers";
   out.sigma_sleeper = rectangular_piston_band_efficiencies(piston, vf.bands, settings.air);
   const WheelGeometry wheel_geo{pr.resolved.vehicle.wheel_radius_m, so.wheel_tread_width_m};
   out.sigma_wheel = wheel_band_efficiencies(wheel_geo, WheelModeFamily::radial, vf.bands, settings.air);
@@ -262,7 +267,7 @@ SoundResult compute_sound_impl(const dynamics::PreparedRun& pr, const VibrationF
       ReceiverSound rs;
       rs.receiver = rec;
       rs.model = "efficiency";
-      ComponentLevels rail{"rail", std::vector<double>(nb, 0.0)}, sl{"sleepers", std::vector<double>(nb, 0.0)},
+      ComponentLevels rail{"rail", std::vector<double>(nb, 0.0)}, sl{sleeper_component, std::vector<double>(nb, 0.0)},
           wh{"wheel", std::vector<double>(nb, 0.0)}, tot{"total", std::vector<double>(nb, 0.0)};
       for (std::size_t b = 0; b < nb; ++b) {
         for (std::size_t j = 0; j < vf.rail_ms.size(); ++j) rail.p2[b] += W_rail(j, b) * Tr[j][b];
@@ -318,7 +323,7 @@ SoundResult compute_sound_impl(const dynamics::PreparedRun& pr, const VibrationF
       const double h = rail_radiating_width(pr.rail.head_width_m, pr.rail.foot_width_m);
       double L = 0;
       for (double d : vf.rail_dx_m) L += d;
-      ComponentLevels rail{"rail", std::vector<double>(nb, 0.0)}, sl{"sleepers", std::vector<double>(nb, 0.0)},
+      ComponentLevels rail{"rail", std::vector<double>(nb, 0.0)}, sl{sleeper_component, std::vector<double>(nb, 0.0)},
           wh{"wheel", std::vector<double>(nb, 0.0)}, tot{"total", std::vector<double>(nb, 0.0)};
       const double V = c.run.speed_m_per_s;
       auto dist = [&](double y, double z) { return std::hypot(rec.position.y - y, rec.position.z - z); };
@@ -340,7 +345,9 @@ SoundResult compute_sound_impl(const dynamics::PreparedRun& pr, const VibrationF
         // A_s = 2 n l_b l_e covers both rail seats of the n sleepers.
         sl.p2[b] = line_source_passby_mean_square(
             out.sigma_sleeper[b], rho_c,
-            sleeper_radiating_area(static_cast<int>(vf.sleeper_ms.size()), so.sleeper_width_m, so.sleeper_length_m), v_sl,
+            slab ? 2.0 * static_cast<double>(vf.sleeper_ms.size()) * piston.area()  // both halves of the slab
+                 : sleeper_radiating_area(static_cast<int>(vf.sleeper_ms.size()), so.sleeper_width_m, so.sleeper_length_m),
+            v_sl,
             PassbyGeometry{dist(so.rail_y_m, -sleeper_source_depth), V, T});
         tot.p2[b] = rail.p2[b] + sl.p2[b] + wh.p2[b];
       }
