@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case_io.hpp"
@@ -48,6 +49,60 @@ TEST(TimeVsFrequency, RollingNoiseAgrees) {
         EXPECT_NEAR(10 * std::log10(force.mean_squares[b]), 10 * std::log10(fdv.contact_force_ms[q]), 3.0) << f << " Hz";
         ++compared;
       }
+  }
+  EXPECT_GE(compared, 10);
+}
+
+// Issue 5's check: averaged over 4 seeds of 12 m at 100 km/h (band scatter about 0.5 dB at
+// 100 Hz), the time-domain contact force and rail velocity at the contact agree with the
+// frequency-domain model within 1 dB per band from 100 Hz to 1.6 kHz, except the bands around the
+// pinned-pinned frequency (60E1, 0.6 m: ~1070 Hz; the 1 and 1.25 kHz bands), where a
+// load moving over discrete supports differs from the span-averaged stationary receptance. Above
+// about 2 kHz the Hertzian filter pushes the roughness-driven force down to the parametric floor of
+// the moving load on discrete supports (a smooth-track run gives 20-25 dB re 1 N there), so the
+// time domain is higher: reported in docs/validation.md, not asserted.
+TEST(TimeVsFrequency, BandsAgreeWithin1dBAveragedOverSeeds) {
+  std::vector<std::string> base = {"vehicle.flats=[]", "track.irregularity=\"fra5\"", "track.roughness=\"sato\"",
+                                   "run.max_frequency=\"5 kHz\"", "sound.enabled=false", "run.speed=\"100 km/h\"",
+                                   "run.start_position=\"-6 m\"", "run.travel_distance=\"12 m\"",
+                                   "run.scheme=\"central_difference\""};
+  std::map<int, std::pair<double, double>> time_ms;  // band index -> (force, rail velocity) mean squares
+  const int seeds = 4;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    auto sets = base;
+    sets.push_back("track.roughness_seed=" + std::to_string(seed));
+    const auto c = config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sets);
+    const auto pr = dynamics::prepare_run(c);
+    const auto r = dynamics::simulate(pr.model, pr.settings);
+    const auto table = output::run_band_table(pr, r);
+    const auto find = [&](const char* what) {
+      for (const auto& s : table.signals)
+        if (s.name.find(what) == 0) return &s;
+      return static_cast<const output::SignalBands*>(nullptr);
+    };
+    const auto* F = find("contact_force_N[wheel1]");
+    const auto* v = find("rail_velocity_m_per_s[wheel1]");
+    ASSERT_TRUE(F && v);
+    for (std::size_t b = 0; b < table.bands.size(); ++b) {
+      auto& acc = time_ms[table.bands.bands[b].index];
+      acc.first += F->mean_squares[b] / seeds;
+      acc.second += v->mean_squares[b] / seeds;
+    }
+  }
+  auto sets = base;
+  sets.push_back("run.domain=\"frequency\"");
+  const auto pf = dynamics::prepare_run(config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sets));
+  const auto fdv = frequency::case_vibration(pf, frequency::case_spectra(pf));
+  int compared = 0;
+  for (std::size_t q = 0; q < fdv.bands.size(); ++q) {
+    const auto& band = fdv.bands.bands[q];
+    if (band.centre < 90 || band.centre > 1700 || !time_ms.count(band.index)) continue;
+    const auto [Ft, vt] = time_ms[band.index];
+    const bool pinned_pinned = band.centre > 890 && band.centre < 1410;
+    if (pinned_pinned) continue;
+    EXPECT_NEAR(10 * std::log10(Ft / fdv.contact_force_ms[q]), 0.0, 1.0) << "contact force, " << band.label << " Hz";
+    EXPECT_NEAR(10 * std::log10(vt / fdv.rail_contact_ms[q]), 0.0, 1.0) << "rail velocity, " << band.label << " Hz";
+    ++compared;
   }
   EXPECT_GE(compared, 10);
 }
