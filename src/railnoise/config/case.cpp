@@ -157,9 +157,9 @@ void TrackOptions::visit(FieldVisitor& v) {
   v.integer("roughness_seed", roughness_seed, in_range(0, 2e9), "seed of the random phases");
   v.quantity("roughness_f_min", roughness_f_min_Hz, kFrequency, positive(),
              "lowest excitation frequency: the synthesis spans wavelengths speed/max_frequency .. speed/f_min");
-  v.text("roughness_contact_filter", roughness_contact_filter, {"line", "none"},
-         "contact filter applied to the synthesised profile: the Hertzian line filter over the static contact "
-         "patch, or none");
+  v.text("roughness_contact_filter", roughness_contact_filter, {"line", "dprs", "none"},
+         "contact filter: the Hertzian line filter 2 J1(ka)/ka over the static contact patch, the 2D distributed "
+         "point-reacting-spring filter (docs/roughness.md; nonlinear for large roughness), or none");
   v.boolean("absorbing_ends", absorbing_ends,
             "non-reflecting track ends: graded dashpots from the rail to the ground over "
             "absorbing_length at each end (reflection measured in docs/validation.md); the automatic "
@@ -178,6 +178,12 @@ void FlatOptions::visit(FieldVisitor& v) {
   v.quantity("angle", angle_rad, kAngle, any_value(),
              "position of the flat centre on the wheel; angle 0 is at the bottom when the wheel "
              "centre is at vehicle.flat_reference_x, and the wheel turns as it rolls forward");
+}
+
+void WheelModeOptions::visit(FieldVisitor& v) {
+  v.quantity("frequency", frequency_Hz, kFrequency, positive(), "natural frequency of the wheel mode");
+  v.quantity("modal_mass", modal_mass_kg, kMass, positive(), "modal mass at the contact point (radial)");
+  v.quantity("damping_ratio", damping_ratio, kDimensionless, in_range(0, 1, false, true), "modal damping ratio");
 }
 
 void VehicleOptions::visit(FieldVisitor& v) {
@@ -209,6 +215,14 @@ void VehicleOptions::visit(FieldVisitor& v) {
   v.quantity("flat_reference_x", flat_reference_x_m, kLength, any_value(),
              "wheel centre x at which angle 0 of every wheel is at the bottom");
   visit_array(v, "flats", flats, "wheel flats; each recurs every revolution");
+  v.text("wheel_roughness", wheel_roughness, {"none", "iso3095", "csv"},
+         "wheel roughness spectrum, added energetically to the rail's (track.irregularity / track.roughness) "
+         "for the synthesised profile and the frequency-domain model");
+  v.text("wheel_roughness_levels_csv", wheel_roughness_levels_csv, {},
+         "wheel roughness band levels (wavelength_mm or wavelength_m, level_dB) for wheel_roughness = csv");
+  visit_array(v, "wheel_modes", wheel_modes,
+              "wheel modes for the frequency-domain receptance (seed 002 Table 1 gives frequencies; modal "
+              "masses and damping are inputs); none: rigid wheel");
   v.text("wheel_roughness_csv", wheel_roughness_csv, {},
          "wheel running-surface profile: CSV with columns s (m, arc length from angle 0) and z (m, "
          "radius increase positive), applied to every wheel");

@@ -107,7 +107,7 @@ struct TrackOptions {
   std::string roughness_levels_csv;    // third-octave wavelength-band levels (roughness = csv)
   int roughness_seed = 1;
   double roughness_f_min_Hz = 20.0;    // longest synthesised wavelength = speed / f_min
-  std::string roughness_contact_filter = "line";  // line (Hertzian 2 J1(ka)/ka) | none
+  std::string roughness_contact_filter = "line";  // line (Hertzian 2 J1(ka)/ka) | dprs | none
   bool absorbing_ends = false;
   double absorbing_length_m = 15.0;
   double absorbing_damping_N_s_per_m2 = 1e5;
@@ -120,6 +120,13 @@ struct FlatOptions {
   std::optional<double> length_m;     // give length or depth
   std::optional<double> depth_m;
   double angle_rad = 0.0;             // position on the wheel (see vehicle.flat_reference_x)
+  void visit(FieldVisitor& v);
+};
+
+struct WheelModeOptions {
+  double frequency_Hz = 1000;
+  double modal_mass_kg = 100;  // at the contact point, radial direction
+  double damping_ratio = 1e-3;
   void visit(FieldVisitor& v);
 };
 
@@ -142,6 +149,9 @@ struct VehicleOptions {
   double flat_reference_x_m = 0.0;  // wheel centre x at which angle 0 of each wheel is at the bottom
   std::vector<FlatOptions> flats;
   std::string wheel_roughness_csv;  // (s, z) around the circumference, applied to every wheel
+  std::string wheel_roughness = "none";  // none | iso3095 | csv: a spectrum, combined with the rail's
+  std::string wheel_roughness_levels_csv;
+  std::vector<WheelModeOptions> wheel_modes;  // frequency-domain wheel receptance
   void visit(FieldVisitor& v);
 };
 

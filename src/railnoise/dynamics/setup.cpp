@@ -303,22 +303,41 @@ TrackBuild build_track_layout(Case& c, double x_lo, double x_hi, bool lumped) {
 
 // Synthesised irregularity + roughness over the travelled stretch (with margins), filtered by the
 // contact patch, added to the rail running surface.
-static void add_synthesised_roughness(PreparedRun& pr, Case& c, double x_lo, double x_hi) {
+std::optional<roughness::Spectrum> case_roughness_spectrum(const Case& c) {
   const auto& t = c.track;
-  if (t.irregularity == "none" && t.roughness == "none") return;
   std::optional<roughness::Spectrum> spec;
   auto add = [&](roughness::Spectrum s) { spec = spec ? roughness::combine(*spec, s) : s; };
+  auto levels = [&](const std::string& file, const char* key) {
+    if (file.empty()) throw InputError(at_key(c, key, "a roughness given as \"csv\" needs this file of band levels"));
+    return roughness::band_spectrum(roughness::read_band_levels_csv(resolve_path(c, file), key));
+  };
   if (t.irregularity.rfind("fra", 0) == 0) add(roughness::fra_spectrum(t.irregularity[3] - '0'));
   if (t.irregularity == "german_low") add(roughness::german_spectrum(roughness::Disturbance::low));
   if (t.irregularity == "german_high") add(roughness::german_spectrum(roughness::Disturbance::high));
   if (t.roughness == "sato") add(roughness::sato_spectrum());
   if (t.roughness == "iso3095") add(roughness::iso3095_limit_spectrum(true));
-  if (t.roughness == "csv") {
-    if (t.roughness_levels_csv.empty())
-      throw InputError(at_key(c, "track.roughness_levels_csv", "roughness = \"csv\" needs a file of band levels"));
-    add(roughness::band_spectrum(
-        roughness::read_band_levels_csv(resolve_path(c, t.roughness_levels_csv), "track.roughness_levels_csv")));
-  }
+  if (t.roughness == "csv") add(levels(t.roughness_levels_csv, "track.roughness_levels_csv"));
+  if (c.vehicle.wheel_roughness == "iso3095") add(roughness::iso3095_limit_spectrum(true));
+  if (c.vehicle.wheel_roughness == "csv") add(levels(c.vehicle.wheel_roughness_levels_csv, "vehicle.wheel_roughness_levels_csv"));
+  return spec;
+}
+
+std::optional<roughness::ContactFilter> case_contact_filter(const PreparedRun& pr) {
+  const auto& f = pr.resolved.track.roughness_contact_filter;
+  if (f == "none") return std::nullopt;
+  const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
+  const auto patch = contact::hertz_patch(pr.hertz, P0);
+  if (f == "dprs")
+    return roughness::ContactFilter{roughness::DprsFilter{patch.semi_axis_rolling_m, patch.semi_axis_lateral_m, patch.approach_m}};
+  return roughness::ContactFilter{roughness::LineFilter{patch.semi_axis_rolling_m}};
+}
+
+// Synthesised irregularity + roughness over the travelled stretch (with margins), filtered by the
+// contact patch, added to the rail running surface.
+static void add_synthesised_roughness(PreparedRun& pr, Case& c, double x_lo, double x_hi) {
+  const auto& t = c.track;
+  const auto spec = case_roughness_spectrum(c);
+  if (!spec) return;
   const double V = c.run.speed_m_per_s;
   roughness::SynthesisOptions so;
   so.range = roughness::wavelength_range(V, t.roughness_f_min_Hz, c.run.max_frequency_Hz);
@@ -328,11 +347,7 @@ static void add_synthesised_roughness(PreparedRun& pr, Case& c, double x_lo, dou
   so.seed = static_cast<std::uint64_t>(t.roughness_seed);
   so.method = roughness::SynthesisMethod::inverse_fft;
   Profile prof = roughness::synthesise(*spec, so);
-  if (t.roughness_contact_filter == "line") {
-    const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
-    const double a = contact::hertz_patch(pr.hertz, P0).semi_axis_rolling_m;
-    prof = roughness::apply(roughness::ContactFilter{roughness::LineFilter{a}}, prof);
-  }
+  if (const auto filter = case_contact_filter(pr)) prof = roughness::apply(*filter, prof);
   pr.rail_surface.add_profile(prof.x, prof.z);
   pr.warnings.push_back(fmt::format("synthesised rail roughness: wavelengths {:.4f} .. {:.3f} m (speed / {:.0f} Hz .. "
                                     "speed / {:.0f} Hz), seed {}, contact filter {}",

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@
 #include "railnoise/core/error.hpp"
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/excitation/surfaces.hpp"
+#include "railnoise/roughness/contact_filter.hpp"
+#include "railnoise/roughness/spectrum.hpp"
 #include "railnoise/track/analytic.hpp"
 #include "railnoise/track/fe_track.hpp"
 #include "railnoise/vehicle/vehicle_model.hpp"
@@ -50,6 +53,12 @@ std::vector<Diagnostic> validate_case(const config::Case& c);
 
 // Builds everything; throws InputError with all problems.
 PreparedRun prepare_run(const config::Case& c);
+
+// The combined roughness spectrum of a case: track.irregularity + track.roughness +
+// vehicle.wheel_roughness (energetic sum); nullopt when none is set.
+std::optional<roughness::Spectrum> case_roughness_spectrum(const config::Case& c);
+// The contact filter of the synthesised/banded roughness at the static load (nullopt: none).
+std::optional<roughness::ContactFilter> case_contact_filter(const PreparedRun& pr);
 
 // Analytic beam and mean support of the case (for sizing and references).
 track::analytic::BeamProperties analytic_beam(const track::RailSection& s);

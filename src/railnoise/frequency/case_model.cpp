@@ -44,25 +44,6 @@ RailModel rail_model(const dynamics::PreparedRun& pr) {
   return t;
 }
 
-roughness::Spectrum case_roughness(const dynamics::PreparedRun& pr) {
-  const auto& t = pr.resolved.track;
-  std::optional<roughness::Spectrum> spec;
-  auto add = [&](roughness::Spectrum s) { spec = spec ? roughness::combine(*spec, s) : s; };
-  if (t.irregularity.rfind("fra", 0) == 0) add(roughness::fra_spectrum(t.irregularity[3] - '0'));
-  if (t.irregularity == "german_low") add(roughness::german_spectrum(roughness::Disturbance::low));
-  if (t.irregularity == "german_high") add(roughness::german_spectrum(roughness::Disturbance::high));
-  if (t.roughness == "sato") add(roughness::sato_spectrum());
-  if (t.roughness == "iso3095") add(roughness::iso3095_limit_spectrum(true));
-  if (t.roughness == "csv") add(roughness::band_spectrum(roughness::read_band_levels_csv(t.roughness_levels_csv, "track.roughness_levels_csv")));
-  if (!spec) {
-    const auto loc = pr.resolved.locate("track.roughness");
-    throw InputError(Diagnostic{loc.file, loc.line, loc.column, "track.roughness", "\"none\"",
-                                "the frequency-domain model is excited by roughness: set track.irregularity and/or "
-                                "track.roughness"});
-  }
-  return *spec;
-}
-
 }  // namespace
 
 CaseSpectra case_spectra(const dynamics::PreparedRun& pr) {
@@ -70,6 +51,7 @@ CaseSpectra case_spectra(const dynamics::PreparedRun& pr) {
   CaseSpectra cs;
   cs.bands = signal::make_band_set(signal::BandKind::third_octave, 50.0, c.run.max_frequency_Hz);
   WheelModel wheel{c.vehicle.wheel_mass_kg, {}};
+  for (const auto& m : c.vehicle.wheel_modes) wheel.modes.push_back(WheelMode{m.frequency_Hz, m.modal_mass_kg, m.damping_ratio});
   const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
   const double kH = linearised_contact_stiffness(pr.hertz, P0);
   cs.spectra = interaction_spectra(wheel, kH, rail_model(pr), cs.bands);
@@ -79,15 +61,27 @@ CaseSpectra case_spectra(const dynamics::PreparedRun& pr) {
 FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const CaseSpectra& s) {
   const auto& c = pr.resolved;
   const double V = c.run.speed_m_per_s;
-  const auto spec = case_roughness(pr);
-  std::vector<double> r2 = roughness_ms_from_psd([&](double W) { return spec.psd(W); }, V, s.bands);
-  if (c.track.roughness_contact_filter == "line") {
-    const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
-    const double a = contact::hertz_patch(pr.hertz, P0).semi_axis_rolling_m;
+  const auto spec = dynamics::case_roughness_spectrum(c);
+  if (!spec) {
+    const auto loc = c.locate("track.roughness");
+    throw InputError(Diagnostic{loc.file, loc.line, loc.column, "track.roughness", "\"none\"",
+                                "the frequency-domain model is excited by roughness: set track.irregularity, "
+                                "track.roughness and/or vehicle.wheel_roughness"});
+  }
+  std::vector<double> r2 = roughness_ms_from_psd([&](double W) { return spec->psd(W); }, V, s.bands);
+  if (const auto filter = dynamics::case_contact_filter(pr)) {
+    // Band average of |H|^2 over the wavenumbers k = 2 pi f / V of each band (5 points; the DPRS
+    // filter at the band's rms amplitude, its describing-function approximation).
     for (std::size_t b = 0; b < s.bands.size(); ++b) {
       const double k1 = 2 * std::numbers::pi * s.bands.bands[b].lower / V;
       const double k2 = 2 * std::numbers::pi * s.bands.bands[b].upper / V;
-      r2[b] *= roughness::hertz_line_power_gain(k1, k2, a);
+      if (const auto* line = std::get_if<roughness::LineFilter>(&*filter)) {
+        r2[b] *= roughness::hertz_line_power_gain(k1, k2, line->a);
+      } else {
+        double g = 0;
+        for (int q = 0; q < 5; ++q) g += roughness::power_gain(*filter, k1 + (q + 0.5) * (k2 - k1) / 5, std::sqrt(2 * r2[b])) / 5;
+        r2[b] *= g;
+      }
     }
   }
   FieldLayout L;
