@@ -14,7 +14,7 @@
 // "− j 11.9" is the e^{+jωt} form). Equivalent to 1 + 0.0571 X^{−0.754} + i 0.087 X^{−0.732}
 // with X = ρ₀ f/σ (ρ₀ = 1.2); the fit covers 0.01 ≤ X ≤ 1. Used as a locally reacting surface,
 // β = ρc/Z_c. The plane-wave coefficient ignores the spherical-wave (ground-wave) correction, which
-// matters near grazing incidence over soft ground (not implemented).
+// matters near grazing incidence over soft ground, is not modelled.
 #pragma once
 
 #include <complex>
