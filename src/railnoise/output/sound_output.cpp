@@ -21,7 +21,9 @@ double power_db(double w) { return w > 0 ? 10.0 * std::log10(w / 1e-12) : -std::
 std::string sound_csv(const acoustics::SoundResult& s) {
   std::string out =
       "# railnoise sound pressure per receiver, model, component and third-octave band (exact IEC 61260-1 bands);\n"
-      "# L_p re 20e-6 Pa, time average over the run; A-weighting at the exact band centre (IEC 61672-1)\n"
+      "# L_p re 20e-6 Pa, time average over the run; A-weighting at the exact band centre (IEC 61672-1);\n"
+      "# -inf: no power in that band for that component (e.g. the slab in the frequency-domain model, which does not\n"
+      "# compute the slab's velocity)\n"
       "receiver,x_m,y_m,z_m,model,component,band_nominal_Hz,band_centre_Hz,Lp_dB_re_20uPa,LpA_dBA_re_20uPa\n";
   for (const auto& r : s.receivers)
     for (const auto& c : r.components)
@@ -36,7 +38,7 @@ std::string sound_csv(const acoustics::SoundResult& s) {
 }
 
 std::string sound_power_csv(const acoustics::SoundResult& s) {
-  std::string out = "# sound power per component and band, all rails (W, and L_W re 1e-12 W)\n"
+  std::string out = "# sound power per component and band, all rails (W, and L_W re 1e-12 W; -inf: zero power)\n"
                     "band_nominal_Hz,band_centre_Hz,W_rail_W,W_sleepers_W,W_wheels_W,LW_rail_dB,LW_sleepers_dB,LW_wheels_dB,LW_total_dB\n";
   for (std::size_t b = 0; b < s.bands.size(); ++b) {
     const double tot = s.power_rail_W[b] + s.power_sleepers_W[b] + s.power_wheels_W[b];
