@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <lapacke.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -90,8 +91,9 @@ Eigen::SparseMatrix<double> SymmetricBandMatrix::to_sparse() const {
 }
 
 DiagonalBandOperator::DiagonalBandOperator(const SymmetricBandMatrix& A)
-    : n_(A.size()), kd_(A.half_bandwidth()) {
-  for (int d = -kd_; d <= kd_; ++d) {
+    : n_(A.size()) {
+  const int kd = A.half_bandwidth();
+  for (int d = -kd; d <= kd; ++d) {
     std::vector<double> diag(n_, 0.0);
     bool nonzero = (d == 0);
     for (int i = 0; i < n_; ++i)
@@ -100,23 +102,34 @@ DiagonalBandOperator::DiagonalBandOperator(const SymmetricBandMatrix& A)
         nonzero |= diag[i] != 0.0;
       }
     if (!nonzero) continue;
+    const auto nnz = std::count_if(diag.begin(), diag.end(), [](double v) { return v != 0.0; });
+    if (2 * nnz < n_ - std::abs(d)) {
+      for (int i = 0; i < n_; ++i)
+        if (diag[i] != 0.0) {
+          sparse_row_.push_back(i);
+          sparse_col_.push_back(i + d);
+          sparse_value_.push_back(diag[i]);
+        }
+      continue;
+    }
     offsets_.push_back(d);
     diagonals_.insert(diagonals_.end(), diag.begin(), diag.end());
   }
-  x_padded_.assign(n_ + 2 * kd_, 0.0);
 }
 
 void DiagonalBandOperator::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y, double alpha,
                                  double beta) const {
-  std::copy(x.data(), x.data() + n_, x_padded_.begin() + kd_);
   if (beta == 0.0) y.setZero();
   else if (beta != 1.0) y *= beta;
   double* __restrict yy = y.data();
+  const double* __restrict xx = x.data();
   for (std::size_t k = 0; k < offsets_.size(); ++k) {
+    const int d = offsets_[k];
     const double* __restrict g = diagonals_.data() + k * n_;
-    const double* __restrict xs = x_padded_.data() + kd_ + offsets_[k];
-    for (int i = 0; i < n_; ++i) yy[i] += alpha * g[i] * xs[i];
+    const int lo = std::max(0, -d), hi = std::min(n_, n_ - d);  // rows whose column i + d exists
+    for (int i = lo; i < hi; ++i) yy[i] += alpha * g[i] * xx[i + d];
   }
+  for (std::size_t e = 0; e < sparse_value_.size(); ++e) yy[sparse_row_[e]] += alpha * sparse_value_[e] * xx[sparse_col_[e]];
 }
 
 BandCholesky::BandCholesky(const SymmetricBandMatrix& A)

@@ -56,10 +56,13 @@ class DiagonalBandOperator {
   void apply(const Eigen::VectorXd& x, Eigen::VectorXd& y, double alpha = 1.0, double beta = 0.0) const;
 
  private:
-  int n_ = 0, kd_ = 0;
+  int n_ = 0;
   std::vector<int> offsets_;        // column offset j - i of each stored diagonal, in [-kd, kd]
   std::vector<double> diagonals_;   // diagonal k: diagonals_[k n + i] = A(i, i + offsets_[k]), 0 outside
-  mutable std::vector<double> x_padded_;  // x with kd zeros on both sides
+  // Diagonals that are mostly zero (e.g. pads and dampers at the sleepers only) are kept as a list
+  // of entries instead: a pass over a whole diagonal for a few values costs more than the values.
+  std::vector<int> sparse_row_, sparse_col_;
+  std::vector<double> sparse_value_;
 };
 
 // Cholesky factor of a symmetric positive definite band matrix, factored once, solved many times.

@@ -140,7 +140,7 @@ StaticState static_equilibrium(const InteractionModel& m, const std::vector<doub
 }
 
 double highest_natural_frequency(const track::FeTrack& track, double contact_stiffness) {
-  const auto& K = track.stiffness();
+  const DiagonalBandOperator K(track.stiffness());
   const auto mdiag = track.mass().diagonal();
   const int n = track.dof_count();
   // Power iteration on M^{-1/2} K M^{-1/2} (symmetric), Rayleigh quotient.
@@ -151,7 +151,7 @@ double highest_natural_frequency(const track::FeTrack& track, double contact_sti
   double lambda = 0;
   for (int it = 0; it < 3000; ++it) {
     VectorXd t = s.cwiseProduct(x);
-    K.multiply(t.data(), y.data());
+    K.apply(t, y);
     y = s.cwiseProduct(y);
     const double l = x.dot(y);
     x = y.normalized();
@@ -431,9 +431,16 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
     v_base = &vh;
     v_c = 0.5 * dt;
     for (std::size_t n = 0; n < s.steps; ++n) {
-      vh.noalias() += dt * a;
+      {  // v_{n+1/2} = v_{n-1/2} + dt a_n, u_{n+1} = u_n + dt v_{n+1/2}, in one pass
+        double* __restrict pv = vh.data();
+        double* __restrict pu = u.data();
+        const double* __restrict pa = a.data();
+        for (int i = 0; i < nt; ++i) {
+          pv[i] += dt * pa[i];
+          pu[i] += dt * pv[i];
+        }
+      }
       zvh += dt * za;
-      u.noalias() += dt * vh;
       z += dt * zvh;
       const double t1 = (n + 1) * dt;
       accelerations(n + 1);
