@@ -45,9 +45,11 @@ LinearFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, bool quiet) {
-  if (!c.sound.enabled)
-    throw InputError(Diagnostic{c.source_file, 0, 0, "run.speeds", "",
+  if (!c.sound.enabled) {
+    const auto loc = c.locate("run.speeds");
+    throw InputError(Diagnostic{loc.file, loc.line, loc.column, "run.speeds", loc.text,
                                 "a speed study reports sound levels: set sound.enabled = true"});
+  }
   SpeedStudy st;
   std::optional<frequency::CaseSpectra> spectra;  // frequency domain: speed independent, once
   for (double v : c.run.speeds_m_per_s) {
