@@ -93,3 +93,22 @@ TEST(SoundRun, RollingNoiseRisesAbout30LogV) {
   EXPECT_GT(slope, 20.0);
   EXPECT_LT(slope, 40.0);
 }
+
+// A user rail section for the 2D BEM is validated with the case (before any run).
+TEST(SoundRun, UserRailSectionIsValidated) {
+  auto problems = [](std::vector<std::string> sets) {
+    const auto r = config::try_read_case_text("name = \"s\"\n[sound]\nenabled = true\n", "s.toml", sets);
+    EXPECT_TRUE(r.problems.empty());
+    return dynamics::validate_case(r.c);
+  };
+  const auto bad_size = problems({"sound.rail_section_y=[\"0 mm\", \"35 mm\", \"0 mm\"]", "sound.rail_section_z=[\"0 mm\"]"});
+  ASSERT_EQ(bad_size.size(), 1u);
+  EXPECT_NE(bad_size[0].rule.find("as many values"), std::string::npos);
+  const auto crossing = problems({"sound.rail_section_y=[\"0 mm\", \"35 mm\", \"0 mm\", \"35 mm\"]",
+                                  "sound.rail_section_z=[\"0 mm\", \"0 mm\", \"-50 mm\", \"-50 mm\"]"});
+  ASSERT_EQ(crossing.size(), 1u);
+  EXPECT_NE(crossing[0].rule.find("self-intersecting"), std::string::npos);
+  EXPECT_TRUE(problems({"sound.rail_section_y=[\"-35 mm\", \"35 mm\", \"35 mm\", \"-35 mm\"]",
+                        "sound.rail_section_z=[\"-172 mm\", \"-172 mm\", \"0 mm\", \"0 mm\"]"})
+                  .empty());
+}

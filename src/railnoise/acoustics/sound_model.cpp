@@ -152,12 +152,25 @@ SoundResult compute_sound_impl(const dynamics::PreparedRun& pr, const VibrationF
 
   // Radiation efficiencies.
   std::string section = pr.rail.name;
-  if (section != "54E1" && section != "60E1") {
-    out.warnings.push_back(fmt::format("no 2D BEM section for rail \"{}\": the 54E1 section is used for the rail's "
-                                       "radiation efficiency", section));
-    section = "54E1";
+  bem2d::Polygon polygon;
+  if (!so.rail_section_y_m.empty() || !so.rail_section_z_m.empty()) {
+    if (so.rail_section_y_m.size() != so.rail_section_z_m.size()) {
+      const auto loc = c.locate("sound.rail_section_z");
+      throw InputError(Diagnostic{loc.file, loc.line, loc.column, "sound.rail_section_z", loc.text,
+                                  fmt::format("needs as many values as sound.rail_section_y ({})", so.rail_section_y_m.size())});
+    }
+    for (std::size_t i = 0; i < so.rail_section_y_m.size(); ++i)
+      polygon.push_back(bem2d::Point{so.rail_section_y_m[i], so.rail_section_z_m[i]});
+    polygon = bem2d::validate_polygon(polygon, "sound.rail_section_y");
+    section = "user";
+  } else {
+    if (section != "54E1" && section != "60E1") {
+      out.warnings.push_back(fmt::format("no 2D BEM section for rail \"{}\": the 54E1 section is used for the rail's "
+                                         "radiation efficiency (give sound.rail_section_y/z for your own)", section));
+      section = "54E1";
+    }
+    polygon = bem2d::rail_section(section);
   }
-  const auto polygon = bem2d::rail_section(section);
   const double perimeter = bem2d::polygon_perimeter(polygon);
   std::vector<int> band_index;
   for (const auto& b : vf.bands.bands) band_index.push_back(b.index);

@@ -302,6 +302,11 @@ void SoundOptions::visit(FieldVisitor& v) {
   v.optional_quantity("frame_length", frame_length_s, kTime, positive(),
                       "frame of the pass-by level history; auto = max(10 ms, run time / 40)");
   v.text("bem_cache_dir", bem_cache_dir, {}, "folder for cached 2D BEM radiation efficiencies (\"\": memory only)");
+  v.quantity_list("rail_section_y", rail_section_y_m, kLength, any_value(),
+                  "user polygon of the rail cross-section for the 2D BEM: lateral coordinates of the vertices "
+                  "(counter-clockwise); empty: the built-in 54E1/60E1 polygon");
+  v.quantity_list("rail_section_z", rail_section_z_m, kLength, any_value(),
+                  "vertical coordinates of the same vertices (as many as rail_section_y)");
   v.optional_quantity("rail_ground_distance", rail_ground_distance_m, kLength, positive(),
                       "rigid plane this far below the rail foot in the 2D BEM of the rail (image source); "
                       "auto = none (free field)");

@@ -217,7 +217,8 @@ struct SoundOptions {
   std::optional<double> field_spacing_m;  // auto: sleeper_spacing / 2
   std::optional<double> frame_length_s;   // pass-by level history frames; auto: max(10 ms, T/40)
   std::string bem_cache_dir;       // folder for the 2D BEM cache files ("" : memory only)
-  std::optional<double> rail_ground_distance_m;  // rigid plane this far below the rail foot in the 2D BEM; auto: none
+  std::optional<double> rail_ground_distance_m;
+  std::vector<double> rail_section_y_m, rail_section_z_m;  // user polygon of the rail section (2D BEM)  // rigid plane this far below the rail foot in the 2D BEM; auto: none
   bool compare_without_flats = false;  // run again without the wheel flats: sound_comparison.csv
   void visit(FieldVisitor& v);
 };

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "railnoise/acoustics/bem2d/geometry.hpp"
 #include "railnoise/core/csv.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/excitation/rolling_circle.hpp"
@@ -152,6 +153,26 @@ std::vector<Diagnostic> validate_case(const Case& c) {
                        fmt::format("needs {:.3g} time steps (more than 2e7): shorten the travel, raise "
                                    "the speed or lower max_frequency", steps)));
   if (c.frf.f_max_Hz <= c.frf.f_min_Hz) p.push_back(at_key(c, "frf.f_max", "must be above frf.f_min"));
+  // A user rail section for the 2D BEM: same number of y and z, a valid polygon.
+  const auto& sy = c.sound.rail_section_y_m;
+  const auto& sz = c.sound.rail_section_z_m;
+  if (sy.size() != sz.size()) {
+    p.push_back(at_key(c, "sound.rail_section_z", fmt::format("needs as many values as sound.rail_section_y ({})", sy.size())));
+  } else if (!sy.empty()) {
+    acoustics::bem2d::Polygon poly;
+    for (std::size_t i = 0; i < sy.size(); ++i) poly.push_back({sy[i], sz[i]});
+    try {
+      (void)acoustics::bem2d::validate_polygon(poly, "sound.rail_section_y");
+    } catch (const InputError& e) {
+      for (auto d : e.diagnostics()) {
+        const auto loc = c.locate("sound.rail_section_y");
+        d.file = loc.file;
+        d.line = loc.line;
+        d.column = loc.column;
+        p.push_back(d);
+      }
+    }
+  }
   // Files that must exist.
   for (auto [key, file] : {std::pair{"track.roughness_csv", c.track.roughness_csv},
                            std::pair{"track.joint.profile_csv", c.track.joint.profile_csv},
