@@ -87,7 +87,10 @@ InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const
   InteractionSpectra s;
   s.bands = bands;
   s.rail_model = rail_model_name(rail);
-  s.has_sleepers = sleeper != nullptr;
+  const SlabTrack* slab = std::get_if<SlabTrack>(&rail);
+  // Slab track: the "sleeper" field is the slab under the rail, through the slab/rail
+  // displacement ratio at the load, decaying along the track like the rail.
+  s.has_sleepers = sleeper != nullptr || slab != nullptr;
   s.en15461_floor_dB_per_m = en15461_floor_dB_per_m(xg);
   s.decay_used = opt.decay == DecaySource::automatic
                      ? (discrete ? DecaySource::en15461 : DecaySource::propagating_wave)
@@ -125,6 +128,7 @@ InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const
           A2[n] += w * w * std::norm(ws.receptance(xg[n])) * inv_np;
       }
       if (sleeper) T2[i] = std::norm(sleeper_transmissibility(*sleeper, w));
+      if (slab) T2[i] = std::norm(slab_track_slab_receptance(*slab, w, 0.0) / continuous_waves(rail, w).receptance(0.0));
     }
     const double dr_en = en15461_decay_rate_dB_per_m(A2, xg);
     // Band decay rates of the per-frequency betas, weighted as the field integral:

@@ -22,8 +22,7 @@ std::string sound_csv(const acoustics::SoundResult& s) {
   std::string out =
       "# railnoise sound pressure per receiver, model, component and third-octave band (exact IEC 61260-1 bands);\n"
       "# L_p re 20e-6 Pa, time average over the run; A-weighting at the exact band centre (IEC 61672-1);\n"
-      "# -inf: no power in that band for that component (e.g. the slab in the frequency-domain model, which does not\n"
-      "# compute the slab's velocity)\n"
+      "# -inf: no power in that band for that component\n"
       "receiver,x_m,y_m,z_m,model,component,band_nominal_Hz,band_centre_Hz,Lp_dB_re_20uPa,LpA_dBA_re_20uPa\n";
   for (const auto& r : s.receivers)
     for (const auto& c : r.components)
