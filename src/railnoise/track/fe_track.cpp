@@ -298,6 +298,11 @@ bool FeTrack::on_rail(double x) const {
 }
 
 RailPoint FeTrack::rail_point(double x) const {
+  // The contact moves little between calls: try the element of the last call first.
+  const std::size_t h = last_element_;
+  if (h < rail_elements_.size() && x >= rail_elements_[h].x1 - kTol && x <= rail_elements_[h].x2 + kTol &&
+      (x > rail_elements_[h].x1 || h == 0 || rail_elements_[h - 1].x2 < x - kTol))
+    return point_in(rail_elements_[h], static_cast<int>(h), rail_w_dof_, rail_t_dof_, x);
   // Elements are stored piece by piece in increasing x; find the one containing x.
   auto it = std::lower_bound(rail_elements_.begin(), rail_elements_.end(), x,
                              [](const Element& e, double xv) { return e.x2 < xv - kTol; });
@@ -311,7 +316,8 @@ RailPoint FeTrack::rail_point(double x) const {
                                                 s += fmt::format("{}[{:.4f}, {:.4f}] m", s.empty() ? "" : ", ", a, b);
                                               return s;
                                             }())});
-  return point_in(*it, static_cast<int>(it - rail_elements_.begin()), rail_w_dof_, rail_t_dof_, x);
+  last_element_ = static_cast<std::size_t>(it - rail_elements_.begin());
+  return point_in(*it, static_cast<int>(last_element_), rail_w_dof_, rail_t_dof_, x);
 }
 
 RailPoint FeTrack::point_in(const Element& e, int index, const std::vector<int>& w_dofs,

@@ -126,6 +126,7 @@ class FeTrack {
   std::vector<double> slab_node_x_;
   std::vector<int> slab_w_dof_, slab_t_dof_;
   std::vector<Element> slab_elements_;
+  mutable std::size_t last_element_ = 0;  // rail_point's search hint (not thread-safe across runs)
   SymmetricBandMatrix K_, M_, C_, K_rail_;
   std::vector<double> f_gravity_;
 };

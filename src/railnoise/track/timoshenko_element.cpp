@@ -85,10 +85,20 @@ Eigen::Vector4d TimoshenkoElement::uniform_load() const {
 double TimoshenkoElement::clamped_point_compliance(double a) const {
   const double b = L_ - a;
   if (a <= 1e-12 * L_ || b <= 1e-12 * L_) return 0.0;
-  // Stiffness of the load node (w, theta) between a clamped [0, a] and a clamped [a, L].
-  const Eigen::Matrix4d Ka = timoshenko_stiffness(p_, a), Kb = timoshenko_stiffness(p_, b);
-  const Eigen::Matrix2d Kmid = Ka.block<2, 2>(2, 2) + Kb.block<2, 2>(0, 0);
-  return Kmid.inverse()(0, 0);
+  // Stiffness of the load node (w, theta) between a clamped [0, a] and a clamped [a, L]: the end
+  // block of the element stiffness of [0, a] plus the start block of [a, L] (timoshenko_stiffness),
+  // written out; the compliance is its inverse's (w, w) entry.
+  auto blocks = [&](double l, double sign, double& kww, double& kwt, double& ktt) {
+    const double phi = 12.0 * p_.EI / (p_.kGA * l * l);
+    const double c = p_.EI / ((1.0 + phi) * l * l * l);
+    kww += 12.0 * c;
+    kwt += sign * 6.0 * l * c;
+    ktt += (4.0 + phi) * l * l * c;
+  };
+  double kww = 0, kwt = 0, ktt = 0;
+  blocks(a, -1.0, kww, kwt, ktt);  // node 2 of [0, a]
+  blocks(b, +1.0, kww, kwt, ktt);  // node 1 of [a, L]
+  return ktt / (kww * ktt - kwt * kwt);
 }
 
 }  // namespace railnoise::track
