@@ -18,11 +18,7 @@ namespace railnoise::contact {
 namespace {
 
 [[noreturn]] void input_error(const std::string& key, double value, const std::string& rule) {
-  Diagnostic d;
-  d.key = key;
-  d.value = fmt::format("{}", value);
-  d.rule = rule;
-  throw InputError(std::move(d));
+  throw_input_error(key, fmt::format("{}", value), rule);
 }
 
 void check_radius(const char* key, double r) {

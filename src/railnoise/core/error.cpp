@@ -35,6 +35,14 @@ InputError::InputError(std::vector<Diagnostic> diagnostics)
 InputError::InputError(Diagnostic diagnostic)
     : InputError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
 
+void throw_input_error(std::string_view key, std::string value, std::string rule) {
+  Diagnostic d;
+  d.key = std::string(key);
+  d.value = std::move(value);
+  d.rule = std::move(rule);
+  throw InputError(std::move(d));
+}
+
 void throw_internal_error(const char* condition, const char* file, int line,
                           const std::string& message) {
   throw InternalError(fmt::format("internal error (a bug in railnoise) at {}:{}: {} — {}", file,

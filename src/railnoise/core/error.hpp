@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace railnoise {
@@ -45,6 +46,10 @@ class InternalError : public std::logic_error {
  public:
   using std::logic_error::logic_error;
 };
+
+// InputError with only key, value and rule (library code that does not know the case file; the
+// caller can add the location).
+[[noreturn]] void throw_input_error(std::string_view key, std::string value, std::string rule);
 
 [[noreturn]] void throw_internal_error(const char* condition, const char* file, int line,
                                        const std::string& message);

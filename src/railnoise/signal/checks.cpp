@@ -9,14 +9,6 @@
 
 namespace railnoise::signal {
 
-void throw_input_error(std::string_view what, std::string value, std::string rule) {
-  Diagnostic d;
-  d.key = std::string(what);
-  d.value = std::move(value);
-  d.rule = std::move(rule);
-  throw InputError(std::move(d));
-}
-
 void require_signal(std::span<const double> x, std::string_view what) {
   if (x.empty()) throw_input_error(what, "", "the signal is empty; at least one sample is needed");
   for (std::size_t i = 0; i < x.size(); ++i) {

@@ -7,10 +7,12 @@
 #include <string>
 #include <string_view>
 
+#include "railnoise/core/error.hpp"
+
 namespace railnoise::signal {
 
 // Throws InputError{key = what, rule = message}.
-[[noreturn]] void throw_input_error(std::string_view what, std::string value, std::string rule);
+using railnoise::throw_input_error;  // core/error.hpp
 
 // A time history must be non-empty and contain only finite samples.
 void require_signal(std::span<const double> x, std::string_view what = "signal");

@@ -28,11 +28,7 @@ namespace {
 constexpr cplx kI{0.0, 1.0};
 
 [[noreturn]] void input_error(const std::string& key, double value, const std::string& rule) {
-  Diagnostic d;
-  d.key = key;
-  d.value = fmt::format("{}", value);
-  d.rule = rule;
-  throw InputError(std::move(d));
+  throw_input_error(key, fmt::format("{}", value), rule);
 }
 
 void require_positive(const char* key, double v) {

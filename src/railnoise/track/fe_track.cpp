@@ -48,6 +48,14 @@ FeTrack::FeTrack(TrackLayout layout) : layout_(std::move(layout)) {
   assemble();
 }
 
+bool FeTrack::at_gap_edge(int node) const {
+  const double x = rail_node_x_[node];
+  const int p = rail_node_piece_[node];
+  const auto [a, b] = layout_.rail_pieces[p];
+  return (std::abs(x - a) < kTol && p > 0) ||
+         (std::abs(x - b) < kTol && p + 1 < static_cast<int>(layout_.rail_pieces.size()));
+}
+
 void FeTrack::build_mesh() {
   const double h = layout_.max_element_length_m;
   std::vector<double> fish_points;
@@ -80,10 +88,7 @@ void FeTrack::build_mesh() {
     for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
       const double x = rail_node_x_[i];
       if (x < f.x_begin_m - kTol || x > f.x_end_m + kTol) continue;
-      const auto [a, b] = layout_.rail_pieces[rail_node_piece_[i]];
-      const bool gap_edge = (std::abs(x - a) < kTol && rail_node_piece_[i] > 0) ||
-                            (std::abs(x - b) < kTol && rail_node_piece_[i] + 1 < static_cast<int>(layout_.rail_pieces.size()));
-      if (!gap_edge) fish_node_x_.push_back(x);
+      if (!at_gap_edge(i)) fish_node_x_.push_back(x);
     }
     for (int i = 0; i + 1 < static_cast<int>(fish_node_x_.size()); ++i)
       fish_elements_.push_back(Element{i, i + 1, fish_node_x_[i], fish_node_x_[i + 1],
@@ -94,10 +99,7 @@ void FeTrack::build_mesh() {
     // Slab nodes at the rail nodes, except the rail ends at a gap (the slab runs under the gap).
     for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
       const double x = rail_node_x_[i];
-      const auto [a, b] = layout_.rail_pieces[rail_node_piece_[i]];
-      const bool gap_edge = (std::abs(x - a) < kTol && rail_node_piece_[i] > 0) ||
-                            (std::abs(x - b) < kTol && rail_node_piece_[i] + 1 < static_cast<int>(layout_.rail_pieces.size()));
-      if (!gap_edge) slab_node_x_.push_back(x);
+      if (!at_gap_edge(i)) slab_node_x_.push_back(x);
     }
     for (int i = 0; i + 1 < static_cast<int>(slab_node_x_.size()); ++i)
       slab_elements_.push_back(Element{i, i + 1, slab_node_x_[i], slab_node_x_[i + 1],

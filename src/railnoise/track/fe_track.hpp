@@ -109,6 +109,7 @@ class FeTrack {
     TimoshenkoElement beam;
   };
   void build_mesh();
+  bool at_gap_edge(int rail_node) const;  // a rail end at a joint gap (not an outer track end)
   void assemble();
   static RailPoint point_in(const Element& e, int index, const std::vector<int>& w_dofs,
                             const std::vector<int>& t_dofs, double x);

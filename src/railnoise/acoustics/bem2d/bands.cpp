@@ -64,14 +64,6 @@ std::mutex g_mutex;
 std::map<std::string, Entry> g_cache;
 BandCacheStats g_stats;
 
-[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& rule) {
-  Diagnostic d;
-  d.key = key;
-  d.value = value;
-  d.rule = rule;
-  throw InputError(d);
-}
-
 bool read_cache_file(const std::string& path, const std::string& key, std::size_t nbands, Entry& e) {
   std::ifstream in(path);
   if (!in) return false;
@@ -187,9 +179,9 @@ std::vector<BandEfficiency> band_radiation_efficiency(const Polygon& section, co
                                                       const std::vector<int>& bands, const BandOptions& o) {
   const Polygon poly = validate_polygon(section);
   if (o.points_per_band < 1 || o.points_per_band > 20) {
-    fail("bem2d.points_per_band", fmt::format("{}", o.points_per_band), "must be in 1..20");
+    throw_input_error("bem2d.points_per_band", fmt::format("{}", o.points_per_band), "must be in 1..20");
   }
-  if (bands.empty()) fail("bem2d.bands", "none", "give at least one band");
+  if (bands.empty()) throw_input_error("bem2d.bands", "none", "give at least one band");
   std::vector<BandEfficiency> results(motions.size());
   std::vector<std::string> keys(motions.size());
   std::vector<std::size_t> todo;

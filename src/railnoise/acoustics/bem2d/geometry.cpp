@@ -14,14 +14,6 @@ namespace railnoise::acoustics::bem2d {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& rule) {
-  Diagnostic d;
-  d.key = key;
-  d.value = value;
-  d.rule = rule;
-  throw InputError(d);
-}
-
 double cross(Point o, Point a, Point b) { return (a.y - o.y) * (b.z - o.z) - (a.z - o.z) * (b.y - o.y); }
 
 bool on_segment(Point p, Point a, Point b) {
@@ -89,12 +81,12 @@ Polygon validate_polygon(const Polygon& polygon, const std::string& key) {
   Polygon p = polygon;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!std::isfinite(p[i].y) || !std::isfinite(p[i].z)) {
-      fail(fmt::format("{}[{}]", key, i), fmt_point(p[i]), "vertex coordinates must be finite numbers");
+      throw_input_error(fmt::format("{}[{}]", key, i), fmt_point(p[i]), "vertex coordinates must be finite numbers");
     }
   }
   if (p.size() >= 2 && p.front().y == p.back().y && p.front().z == p.back().z) p.pop_back();
   if (p.size() < 3) {
-    fail(key, fmt::format("{} distinct vertices", p.size()),
+    throw_input_error(key, fmt::format("{} distinct vertices", p.size()),
          "a closed polygon needs at least 3 vertices");
   }
   double scale = 0.0;
@@ -109,7 +101,7 @@ Polygon validate_polygon(const Polygon& polygon, const std::string& key) {
     const Point& a = p[i];
     const Point& b = p[(i + 1) % p.size()];
     if (std::hypot(b.y - a.y, b.z - a.z) <= len_tol) {
-      fail(fmt::format("{}[{}]", key, (i + 1) % p.size()), fmt_point(b),
+      throw_input_error(fmt::format("{}[{}]", key, (i + 1) % p.size()), fmt_point(b),
            fmt::format("repeated vertex: edge {} -> {} has zero length; remove the duplicate point", i,
                        (i + 1) % p.size()));
     }
@@ -127,14 +119,14 @@ Polygon validate_polygon(const Polygon& polygon, const std::string& key) {
         const Point w = (j == i + 1) ? d : c;
         if (std::abs(cross(shared, u, w)) <= tol &&
             ((u.y - shared.y) * (w.y - shared.y) + (u.z - shared.z) * (w.z - shared.z)) > 0) {
-          fail(key, fmt::format("edges {} and {}", i, j),
+          throw_input_error(key, fmt::format("edges {} and {}", i, j),
                fmt::format("the polygon is self-intersecting: edges {} and {} fold back on each other at {}",
                            i, j, fmt_point(shared)));
         }
         continue;
       }
       if (segments_intersect(a, b, c, d, tol)) {
-        fail(key, fmt::format("edges {} and {}", i, j),
+        throw_input_error(key, fmt::format("edges {} and {}", i, j),
              fmt::format("the polygon is self-intersecting: edge {} {}-{} crosses edge {} {}-{}", i,
                          fmt_point(a), fmt_point(b), j, fmt_point(c), fmt_point(d)));
       }
@@ -142,7 +134,7 @@ Polygon validate_polygon(const Polygon& polygon, const std::string& key) {
   }
   const double area = polygon_area(p);
   if (area <= 0.0) {
-    fail(key, fmt::format("signed area {:g} m^2", area),
+    throw_input_error(key, fmt::format("signed area {:g} m^2", area),
          "the polygon must be counter-clockwise (y to the right, z up) so that the normal points out of "
          "the section; reverse the order of the vertices");
   }
@@ -206,17 +198,17 @@ Polygon rail_section(RailProfile profile) {
 Polygon rail_section(std::string_view name, const std::string& key) {
   if (name == "54E1" || name == "UIC54" || name == "54e1") return rail_section(RailProfile::rail_54E1);
   if (name == "60E1" || name == "UIC60" || name == "60e1") return rail_section(RailProfile::rail_60E1);
-  fail(key, std::string(name), "unknown rail profile; use \"54E1\" or \"60E1\", or give a polygon");
+  throw_input_error(key, std::string(name), "unknown rail profile; use \"54E1\" or \"60E1\", or give a polygon");
 }
 
 Mesh make_mesh(const Polygon& polygon_in, double f_max, const MeshOptions& o) {
   const Polygon p = validate_polygon(polygon_in);
-  if (!(f_max > 0.0) || !std::isfinite(f_max)) fail("bem2d.f_max", fmt::format("{:g}", f_max), "must be > 0");
+  if (!(f_max > 0.0) || !std::isfinite(f_max)) throw_input_error("bem2d.f_max", fmt::format("{:g}", f_max), "must be > 0");
   if (!(o.elements_per_wavelength >= 1.0)) {
-    fail("bem2d.elements_per_wavelength", fmt::format("{:g}", o.elements_per_wavelength), "must be >= 1");
+    throw_input_error("bem2d.elements_per_wavelength", fmt::format("{:g}", o.elements_per_wavelength), "must be >= 1");
   }
   if (o.corner_levels < 0 || o.corner_levels > 10) {
-    fail("bem2d.corner_levels", fmt::format("{}", o.corner_levels), "must be in 0..10");
+    throw_input_error("bem2d.corner_levels", fmt::format("{}", o.corner_levels), "must be in 0..10");
   }
   const double perimeter = polygon_perimeter(p);
   double h = o.sound_speed / f_max / o.elements_per_wavelength;

@@ -20,14 +20,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const cdouble kI(0.0, 1.0);
 
-[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& rule) {
-  Diagnostic d;
-  d.key = key;
-  d.value = value;
-  d.rule = rule;
-  throw InputError(d);
-}
-
 // Gauss–Legendre rule on [-1, 1] by Newton iteration on P_n.
 struct GaussRule {
   std::vector<double> x, w;
@@ -172,7 +164,7 @@ void check_ground(const Mesh& mesh, const Ground& g) {
   double zmin = mesh.elements.front().a.z;
   for (const Element& e : mesh.elements) zmin = std::min({zmin, e.a.z, e.b.z});
   if (!(zmin > g.z)) {
-    fail("bem2d.ground.z", fmt::format("{:g} m", g.z),
+    throw_input_error("bem2d.ground.z", fmt::format("{:g} m", g.z),
          fmt::format("the ground plane must lie below the section (lowest point z = {:g} m)", zmin));
   }
 }
@@ -183,7 +175,7 @@ const char* motion_name(Motion m) { return m == Motion::vertical ? "vertical" : 
 
 Ground ground_below(const Polygon& polygon, double distance, GroundType type) {
   if (!(distance > 0.0) || !std::isfinite(distance)) {
-    fail("bem2d.ground.distance", fmt::format("{:g} m", distance),
+    throw_input_error("bem2d.ground.distance", fmt::format("{:g} m", distance),
          "the ground must be a positive distance below the section");
   }
   return {type, polygon_min_z(polygon) - distance};
@@ -198,12 +190,12 @@ std::vector<cdouble> rigid_body_velocity(const Mesh& mesh, Motion motion) {
 
 Solver::Solver(Mesh mesh, double frequency, SolverOptions options)
     : mesh_(std::move(mesh)), frequency_(frequency), options_(options) {
-  if (mesh_.elements.size() < 3) fail("bem2d.mesh", fmt::format("{} elements", mesh_.elements.size()), "needs >= 3");
+  if (mesh_.elements.size() < 3) throw_input_error("bem2d.mesh", fmt::format("{} elements", mesh_.elements.size()), "needs >= 3");
   if (!(frequency > 0.0) || !std::isfinite(frequency)) {
-    fail("bem2d.frequency", fmt::format("{:g} Hz", frequency), "must be > 0");
+    throw_input_error("bem2d.frequency", fmt::format("{:g} Hz", frequency), "must be > 0");
   }
   if (!(options_.fluid.density > 0.0) || !(options_.fluid.sound_speed > 0.0)) {
-    fail("bem2d.fluid", fmt::format("rho = {:g}, c = {:g}", options_.fluid.density, options_.fluid.sound_speed),
+    throw_input_error("bem2d.fluid", fmt::format("rho = {:g}, c = {:g}", options_.fluid.density, options_.fluid.sound_speed),
          "density and sound speed must be > 0");
   }
   check_ground(mesh_, options_.ground);
@@ -223,7 +215,7 @@ Solver::Solver(Mesh mesh, double frequency, SolverOptions options)
       for (std::size_t c = 0; c < options_.chief_locations.size(); ++c) {
         const Point x = options_.chief_locations[c];
         if (!point_inside(outline, x)) {
-          fail(fmt::format("bem2d.chief_locations[{}]", c), fmt::format("({:g}, {:g})", x.y, x.z),
+          throw_input_error(fmt::format("bem2d.chief_locations[{}]", c), fmt::format("({:g}, {:g})", x.y, x.z),
                "CHIEF points must lie inside the section");
         }
       }
@@ -352,7 +344,7 @@ std::vector<Point> automatic_chief_points(const Mesh& mesh, double k, int count)
 Solution Solver::solve(const std::vector<cdouble>& vn) const {
   const std::size_t n = mesh_.elements.size();
   if (vn.size() != n) {
-    fail("bem2d.normal_velocity", fmt::format("{} values", vn.size()),
+    throw_input_error("bem2d.normal_velocity", fmt::format("{} values", vn.size()),
          fmt::format("needs one value per element ({})", n));
   }
   const double omega = 2.0 * kPi * frequency_;
@@ -390,11 +382,11 @@ std::vector<cdouble> Solver::field_pressure(const Solution& s, const std::vector
   for (std::size_t m = 0; m < points.size(); ++m) {
     const Point x = points[m];
     if (!std::isfinite(x.y) || !std::isfinite(x.z) || point_inside(outline, x)) {
-      fail(fmt::format("bem2d.field_points[{}]", m), fmt::format("({:g}, {:g})", x.y, x.z),
+      throw_input_error(fmt::format("bem2d.field_points[{}]", m), fmt::format("({:g}, {:g})", x.y, x.z),
            "field points must lie in the fluid, outside the section");
     }
     if (R != 0.0 && !(x.z > zg)) {
-      fail(fmt::format("bem2d.field_points[{}]", m), fmt::format("({:g}, {:g})", x.y, x.z),
+      throw_input_error(fmt::format("bem2d.field_points[{}]", m), fmt::format("({:g}, {:g})", x.y, x.z),
            fmt::format("field points must lie above the ground plane z = {:g} m", zg));
     }
     cdouble p = 0.0;
