@@ -42,19 +42,6 @@ double contact_tangent(double C_H, double F, double local_compliance) {
   return 1.0 / (1.0 / kH + local_compliance);
 }
 
-Eigen::SparseMatrix<double> to_sparse(const SymmetricBandMatrix& A, int offset, int n_total,
-                                      std::vector<Eigen::Triplet<double>>& trip) {
-  const int n = A.size(), kd = A.half_bandwidth();
-  for (int j = 0; j < n; ++j)
-    for (int i = j; i <= std::min(n - 1, j + kd); ++i) {
-      const double v = A(i, j);
-      if (v == 0.0) continue;
-      trip.emplace_back(offset + i, offset + j, v);
-      if (i != j) trip.emplace_back(offset + j, offset + i, v);
-    }
-  return Eigen::SparseMatrix<double>(n_total, n_total);
-}
-
 double dot4(const track::RailPoint& p, const double* u) {
   return p.shape(0) * u[p.dofs[0]] + p.shape(1) * u[p.dofs[1]] + p.shape(2) * u[p.dofs[2]] +
          p.shape(3) * u[p.dofs[3]];
@@ -69,7 +56,9 @@ StaticState static_equilibrium(const InteractionModel& m, const std::vector<doub
   const int nt = T.dof_count(), nv = V.dof_count(), n = nt + nv;
   const int nw = static_cast<int>(V.wheel_dofs.size());
   std::vector<Eigen::Triplet<double>> trip;
-  to_sparse(T.stiffness(), 0, n, trip);
+  const Eigen::SparseMatrix<double> Kt = T.stiffness().to_sparse();
+  for (int k = 0; k < Kt.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Kt, k); it; ++it) trip.emplace_back(it.row(), it.col(), it.value());
   for (int i = 0; i < nv; ++i)
     for (int j = 0; j < nv; ++j)
       if (V.K(i, j) != 0.0) trip.emplace_back(nt + i, nt + j, V.K(i, j));
