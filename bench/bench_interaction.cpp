@@ -7,16 +7,16 @@
 #include <fmt/format.h>
 
 #include "railnoise/config/case_io.hpp"
-#include "railnoise/dynamics/setup.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 
 using namespace railnoise;
 
 static void run_reference(benchmark::State& state, const std::vector<std::string>& sets) {
   const auto c = config::read_case_file(RAILNOISE_SOURCE_DIR "/bench/cases/reference_flat.toml", sets);
-  const auto pr = dynamics::prepare_run(c);
+  const auto pr = pipeline::build(c);
   double peak = 0, wall = 0;
   for (auto _ : state) {
-    const auto r = dynamics::simulate(pr.model, pr.settings);
+    const auto r = dynamics::simulate(pr.interaction, pr.settings);
     peak = r.wheels[0].peak_force_N;
     wall = r.wall_time_s;
   }

@@ -4,9 +4,8 @@
 // time-domain paths, without writing files. Targets: frequency < 1 s, time < 30 s (2 cores).
 #include <benchmark/benchmark.h>
 
-#include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case_io.hpp"
-#include "railnoise/frequency/case_model.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 
 using namespace railnoise;
 
@@ -15,21 +14,8 @@ static void speed_study(benchmark::State& state, const char* domain) {
                                         {std::string("run.domain=\"") + domain + "\""});
   double level = 0;
   for (auto _ : state) {
-    std::optional<frequency::CaseSpectra> spectra;
-    for (double v : c.run.speeds_m_per_s) {
-      config::Case ci = c;
-      ci.run.speed_m_per_s = v;
-      ci.run.speeds_m_per_s.clear();
-      const auto pr = dynamics::prepare_run(ci);
-      if (ci.run.domain == "frequency") {
-        if (!spectra) spectra = frequency::case_spectra(pr);
-        level = acoustics::compute_sound(pr, acoustics::vibration_field(frequency::case_vibration(pr, *spectra)))
-                    .receivers.at(0).LAeq_dB;
-      } else {
-        const auto r = dynamics::simulate(pr.model, pr.settings);
-        level = acoustics::compute_sound(pr, r).receivers.at(0).LAeq_dB;
-      }
-    }
+    const auto st = pipeline::run_speed_study(c, "");  // the CLI's study, without writing files
+    level = st.points.back().sound.receivers.at(0).LAeq_dB;
   }
   state.counters["LAeq_200kmh_dB"] = level;
 }

@@ -22,3 +22,15 @@ foreach(dir ${TEST_DIRS})
     endif()
   endif()
 endforeach()
+
+# Source rules (the layering of src/railnoise/LAYERS, short functions), each with a self-test
+# that shows a violation is caught.
+set(RULES ${CMAKE_CURRENT_SOURCE_DIR}/source_rules)
+add_test(NAME source_rules.layering COMMAND ${Python3_EXECUTABLE} ${RULES}/check_layers.py ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME source_rules.layering_self_test COMMAND ${Python3_EXECUTABLE} ${RULES}/check_layers.py --self-test)
+add_test(NAME source_rules.function_length_src
+         COMMAND ${Python3_EXECUTABLE} ${RULES}/check_function_length.py ${PROJECT_SOURCE_DIR}/src 80)
+add_test(NAME source_rules.function_length_apps
+         COMMAND ${Python3_EXECUTABLE} ${RULES}/check_function_length.py ${PROJECT_SOURCE_DIR}/apps 80)
+add_test(NAME source_rules.function_length_self_test
+         COMMAND ${Python3_EXECUTABLE} ${RULES}/check_function_length.py --self-test)

@@ -14,17 +14,11 @@
 #include <sstream>
 
 #include "railnoise/analysis/analyze.hpp"
-#include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/config/units.hpp"
 #include "railnoise/core/error.hpp"
-#include "railnoise/dynamics/frf.hpp"
-#include "railnoise/dynamics/interaction.hpp"
-#include "railnoise/dynamics/setup.hpp"
-#include "railnoise/frequency/case_model.hpp"
-#include "railnoise/output/sound_output.hpp"
-#include "railnoise/output/results.hpp"
-#include "railnoise/study/speed_study.hpp"
+#include "railnoise/output/spectra.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 
 namespace railnoise::app {
 extern const char* const kDefaultCaseToml;
@@ -35,25 +29,15 @@ using namespace railnoise;
 
 namespace {
 
-std::vector<fs::path> case_folders() {
-  std::vector<fs::path> dirs;
+// Bundled cases: next to the installed executable (../cases), then the source tree's.
+std::vector<std::string> exe_case_folders() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back(exe.parent_path().parent_path() / "cases");
-  dirs.push_back(fs::path(RAILNOISE_SOURCE_DIR) / "cases");
-  return dirs;
+  if (ec) return {};
+  return {(exe.parent_path().parent_path() / "cases").string()};
 }
 
-// A case argument: a file path, or the name of a bundled case.
-std::string find_case(const std::string& arg) {
-  if (fs::exists(arg)) return arg;
-  for (const auto& d : case_folders()) {
-    const fs::path p = d / (arg + (arg.ends_with(".toml") ? "" : ".toml"));
-    if (fs::exists(p)) return p.string();
-  }
-  throw InputError(Diagnostic{arg, 0, 0, "", "",
-                              "no such case file, and no bundled case of that name (see `railnoise cases`)"});
-}
+std::string find_case(const std::string& arg) { return config::find_case_file(arg, exe_case_folders()); }
 
 config::Case load_case(const std::string& arg, const std::vector<std::string>& sets) {
   if (arg.empty()) return config::read_case_text(app::kDefaultCaseToml, "<built-in default case>", sets);
@@ -70,121 +54,108 @@ void print_warnings(const std::vector<std::string>& ws) {
   for (const auto& w : ws) fmt::print(stderr, "railnoise: warning: {}\n", w);
 }
 
-int cmd_run(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets, bool quiet) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const config::Case c = load_case(case_arg, sets);
-  if (!c.run.speeds_m_per_s.empty()) {
-    const std::string dir = output::results_directory(c, out);
-    const auto st = study::run_speed_study(c, dir, quiet);
-    for (const auto& s : st.series)
-      fmt::print("{} ({}): L = {:.2f} + {:.4f} V[km/h] dB(A), L = {:.2f} + {:.2f} lg V dB(A)\n", s.receiver, s.model,
-                 s.linear_kmh.intercept, s.linear_kmh.slope, s.log10.intercept, s.log10.slope);
-    fmt::print("results in {}/ (speed_study.csv, speed_study.json, one folder per speed)\n", dir);
-    return 0;
-  }
-  auto pr = dynamics::prepare_run(c);
-  print_warnings(pr.warnings);
-  if (pr.resolved.run.domain == "frequency") {
-    const auto cs = frequency::case_spectra(pr);
-    const auto fdv = frequency::case_vibration(pr, cs);
-    const auto sound = acoustics::compute_sound(pr, acoustics::vibration_field(fdv));
-    const std::string dir = output::results_directory(pr.resolved, out);
-    output::write_frequency_results(dir, pr, fdv, sound);
-    for (const auto& rs : sound.receivers)
-      fmt::print("{} ({}): L_Aeq {:.1f} dB(A)\n", rs.receiver.name, rs.model, rs.LAeq_dB);
-    fmt::print("frequency-domain model ({}); results in {}/ (summary.json, sound.csv, sound_power.csv, "
-               "radiation_efficiency.csv, case.resolved.toml)\n", cs.spectra.rail_model, dir);
-    return 0;
-  }
-  const double sim_time = pr.settings.dt_s * pr.settings.steps;
-  if (!quiet)
+int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {
+  const std::string dir = pipeline::results_directory(c, out);
+  pipeline::RunOptions o;
+  if (!quiet) o.message = [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", m); };
+  o.built = [](const pipeline::Model& m) { print_warnings(m.warnings); };
+  const auto st = pipeline::run_speed_study(c, dir, o);
+  for (const auto& s : st.series)
+    fmt::print("{} ({}): L = {:.2f} + {:.4f} V[km/h] dB(A), L = {:.2f} + {:.2f} lg V dB(A)\n", s.receiver, s.model,
+               s.linear_kmh.intercept, s.linear_kmh.slope, s.log10.intercept, s.log10.slope);
+  fmt::print("results in {}/ (speed_study.csv, speed_study.json, one folder per speed)\n", dir);
+  return 0;
+}
+
+// Progress on stderr: the run's size once built, then a line that updates itself.
+pipeline::RunOptions run_progress(bool quiet, double& sim_time) {
+  pipeline::RunOptions o;
+  o.built = [quiet, &sim_time](const pipeline::Model& m) {
+    print_warnings(m.warnings);
+    sim_time = m.settings.dt_s * m.settings.steps;
+    if (quiet || m.frequency_domain()) return;
     fmt::print(stderr, "railnoise: {}: {} steps of {:.3g} s ({} scheme), {} DOFs, {} rail elements\n",
-               pr.resolved.name, pr.settings.steps, pr.settings.dt_s, pr.resolved.run.scheme,
-               pr.track->dof_count(), pr.track->element_count());
-  dynamics::ProgressCallback progress;
-  if (!quiet)
-    progress = [&](double frac, double t, double wall) {
-      if (wall < 1.0 && frac < 1.0) return;
-      const double left = frac > 0 ? wall * (1 - frac) / frac : 0;
-      fmt::print(stderr, "\r  {:5.1f} %  t = {:.4f} of {:.4f} s  elapsed {:.1f} s, about {:.1f} s left   ",
-                 100 * frac, t, sim_time, wall, left);
-      if (frac >= 1.0) fmt::print(stderr, "\n");
-    };
-  const auto result = dynamics::simulate(pr.model, pr.settings, progress);
-  const std::string dir = output::results_directory(pr.resolved, out);
-  std::optional<acoustics::SoundResult> sound, reference;
-  if (pr.resolved.sound.enabled) {
-    sound = acoustics::compute_sound(pr, result);
-    print_warnings(sound->warnings);
-    if (pr.resolved.sound.compare_without_flats) {
-      config::Case smooth = pr.resolved;
-      smooth.vehicle.flats.clear();
-      const auto pr2 = dynamics::prepare_run(smooth);
-      if (!quiet) fmt::print(stderr, "railnoise: second run without the wheel flats\n");
-      reference = acoustics::compute_sound(pr2, dynamics::simulate(pr2.model, pr2.settings));
-    }
+               m.resolved.name, m.settings.steps, m.settings.dt_s, m.resolved.run.scheme, m.track->dof_count(),
+               m.track->element_count());
+  };
+  if (quiet) return o;
+  o.message = [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", m); };
+  o.progress = [&sim_time](double frac, double t, double wall) {
+    if (wall < 1.0 && frac < 1.0) return;
+    const double left = frac > 0 ? wall * (1 - frac) / frac : 0;
+    fmt::print(stderr, "\r  {:5.1f} %  t = {:.4f} of {:.4f} s  elapsed {:.1f} s, about {:.1f} s left   ",
+               100 * frac, t, sim_time, wall, left);
+    if (frac >= 1.0) fmt::print(stderr, "\n");
+  };
+  return o;
+}
+
+void print_levels(const acoustics::SoundResult& sound) {
+  for (const auto& rs : sound.receivers)
+    fmt::print("{} ({}): L_Aeq {:.1f} dB(A){}\n", rs.receiver.name, rs.model, rs.LAeq_dB,
+               std::isfinite(rs.LAFmax_dB) ? fmt::format(", L_AFmax {:.1f} dB(A)", rs.LAFmax_dB) : std::string());
+}
+
+int cmd_run(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets, bool quiet) {
+  const config::Case c = load_case(case_arg, sets);
+  if (!c.run.speeds_m_per_s.empty()) return cmd_speed_study(c, out, quiet);
+  double sim_time = 0;
+  const auto r = pipeline::run(c, run_progress(quiet, sim_time));
+  if (r.sound) print_warnings(r.sound->warnings);
+  const std::string dir = pipeline::results_directory(r.resolved(), out);
+  const auto files = pipeline::write(r, dir);
+  if (r.sound) print_levels(*r.sound);
+  if (r.solution.frequency) {
+    fmt::print("frequency-domain model ({}); results in {}/ ({})\n", r.solution.frequency_rail_model, dir,
+               fmt::join(files, ", "));
+    return 0;
   }
-  output::write_run_results(dir, pr, result, sound ? &*sound : nullptr, reference ? &*reference : nullptr);
-  if (sound)
-    for (const auto& rs : sound->receivers)
-      fmt::print("{} ({}): L_Aeq {:.1f} dB(A){}\n", rs.receiver.name, rs.model, rs.LAeq_dB,
-                 std::isfinite(rs.LAFmax_dB) ? fmt::format(", L_AFmax {:.1f} dB(A)", rs.LAFmax_dB) : std::string());
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& w : result.wheels)
+  for (const auto& w : r.solution.time->wheels)
     fmt::print("{}: static {:.1f} kN, peak {:.1f} kN at x = {:.4f} m, min {:.1f} kN, contact lost {:.2f} ms\n",
                w.name, w.static_force_N / 1e3, w.peak_force_N / 1e3, w.x_at_peak_m, w.min_force_N / 1e3,
                1e3 * w.contact_loss_s);
-  fmt::print("results in {}/ (summary.json, time_history.csv, spectra.csv, case.resolved.toml{}); solver {:.2f} s, total {:.2f} s\n",
-             dir, sound ? std::string(reference ? ", sound.csv, sound_power.csv, radiation_efficiency.csv, passby_level.csv, sound_comparison.csv"
-                                                : ", sound.csv, sound_power.csv, radiation_efficiency.csv, passby_level.csv")
-                        : std::string(),
-             result.wall_time_s, total);
+  fmt::print("results in {}/ ({}); solver {:.2f} s, total {:.2f} s\n", dir, fmt::join(files, ", "),
+             r.solution.time->wall_time_s, r.wall_time_s);
   return 0;
 }
 
 int cmd_frf(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets) {
   const config::Case c = load_case(case_arg, sets);
-  const auto r = dynamics::compute_frf(c);
+  const auto run = pipeline::frf(c);
+  const auto& r = run.result;
   print_warnings(r.warnings);
-  const std::string dir = output::results_directory(r.resolved, out);
-  output::write_frf_results(dir, r);
+  const std::string dir = pipeline::results_directory(run.resolved, out);
+  const auto files = pipeline::write_frf(run, dir);
   fmt::print("virtual hammer test, wheel removed: {:.0f} .. {:.0f} Hz in {:.0f} Hz steps, {} DOFs\n",
-             r.f_Hz.front(), r.f_Hz.back(), r.resolved.frf.f_step_Hz, r.dofs);
+             r.f_Hz.front(), r.f_Hz.back(), run.resolved.frf.f_step_Hz, r.dofs);
   fmt::print("{:<18} {:>12} {:>12}  {}\n", "resonance", "estimate Hz", "FE peak Hz", "curve");
   for (const auto& x : r.resonances)
     fmt::print("{:<18} {:>12.0f} {:>12.0f}  {}\n", x.name, x.estimate_Hz, x.found_Hz, x.where);
   fmt::print("peaks above the sleeper: {}\n", fmt::join(r.peaks_above_sleeper_Hz, ", "));
   fmt::print("peaks at mid-span:       {}\n", fmt::join(r.peaks_mid_span_Hz, ", "));
-  fmt::print("results in {}/ (frf.csv, frf_summary.json, case.resolved.toml)\n", dir);
+  fmt::print("results in {}/ ({})\n", dir, fmt::join(files, ", "));
   return 0;
 }
 
 int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets) {
-  std::vector<Diagnostic> problems;
-  config::Case c;
+  config::ReadResult read;
   if (case_arg.empty()) {
-    auto r = config::try_read_case_text(app::kDefaultCaseToml, "<built-in default case>", sets);
-    c = r.c;
-    problems = r.problems;
+    read = config::try_read_case_text(app::kDefaultCaseToml, "<built-in default case>", sets);
   } else {
     const std::string path = find_case(case_arg);
     std::ifstream in(path);
     std::stringstream ss;
     ss << in.rdbuf();
-    auto r = config::try_read_case_text(ss.str(), path, sets);
-    c = r.c;
-    problems = r.problems;
+    read = config::try_read_case_text(ss.str(), path, sets);
   }
-  if (problems.empty()) {
-    auto more = dynamics::validate_case(c);
-    problems.insert(problems.end(), more.begin(), more.end());
-  }
+  std::vector<Diagnostic> problems = read.problems;
+  if (problems.empty()) problems = pipeline::validate_case(read.c);
   if (problems.empty()) {
     try {
-      auto pr = dynamics::prepare_run(c);
-      print_warnings(pr.warnings);
-      fmt::print("{}: ok ({} steps of {:.3g} s, {} DOFs)\n", c.name, pr.settings.steps, pr.settings.dt_s,
-                 pr.track->dof_count());
+      const auto m = pipeline::build(read.c);
+      print_warnings(m.warnings);
+      fmt::print("{}: ok ({} steps of {:.3g} s, {} DOFs)\n", read.c.name, m.settings.steps, m.settings.dt_s,
+                 m.track->dof_count());
       return 0;
     } catch (const InputError& e) {
       problems = e.diagnostics();
@@ -253,7 +224,7 @@ int cmd_analyze(const AnalyzeArgs& args) {
 }
 
 int cmd_cases() {
-  for (const auto& d : case_folders()) {
+  for (const auto& d : config::case_folders(exe_case_folders())) {
     if (!fs::is_directory(d)) continue;
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(d))

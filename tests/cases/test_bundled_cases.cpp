@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "railnoise/config/case_io.hpp"
-#include "railnoise/dynamics/setup.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 
 using namespace railnoise;
 namespace fs = std::filesystem;
@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 dynamics::InteractionResult run_short(const std::string& path, std::vector<std::string> sets) {
   const auto c = config::read_case_file(path, sets);
-  const auto pr = dynamics::prepare_run(c);
-  return dynamics::simulate(pr.model, pr.settings);
+  const auto pr = pipeline::build(c);
+  return dynamics::simulate(pr.interaction, pr.settings);
 }
 }  // namespace
 
@@ -63,8 +63,8 @@ secondary_stiffness = "195 kN/m"
 secondary_damping = "20 kN s/m"
 )";
   const auto c = config::read_case_text(toml, "car");
-  const auto pr = dynamics::prepare_run(c);
-  const auto r = dynamics::simulate(pr.model, pr.settings);
+  const auto pr = pipeline::build(c);
+  const auto r = dynamics::simulate(pr.interaction, pr.settings);
   ASSERT_EQ(r.wheels.size(), 4u);
   const double weight = 9.81 * (0.5 * c.vehicle.carbody_mass_kg + c.vehicle.bogie_mass_kg + 4 * c.vehicle.wheel_mass_kg);
   double total = 0;

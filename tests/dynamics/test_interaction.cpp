@@ -8,7 +8,7 @@
 
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/dynamics/newmark.hpp"
-#include "railnoise/dynamics/setup.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 #include "railnoise/track/fe_track.hpp"
 
 using namespace railnoise;
@@ -36,8 +36,8 @@ length = "30 mm"
 
 double peak_force(const std::vector<std::string>& sets) {
   const auto c = config::read_case_text(kFlatCase, "test", sets);
-  const auto pr = prepare_run(c);
-  return simulate(pr.model, pr.settings).wheels[0].peak_force_N;
+  const auto pr = pipeline::build(c);
+  return simulate(pr.interaction, pr.settings).wheels[0].peak_force_N;
 }
 
 }  // namespace
@@ -110,8 +110,8 @@ TEST(Newmark, EnergyConservedWithoutDampersAndBalancedWithThem) {
 // The static contact force is the weight the wheel carries.
 TEST(Interaction, StaticContactForceIsTheWeight) {
   const auto c = config::read_case_text(kFlatCase, "test", {"run.travel_distance=\"0.01 m\""});
-  const auto pr = prepare_run(c);
-  const auto r = simulate(pr.model, pr.settings);
+  const auto pr = pipeline::build(c);
+  const auto r = simulate(pr.interaction, pr.settings);
   EXPECT_NEAR(r.wheels[0].static_force_N, (8000.0 + 600.0) * 9.81, 1e-6 * 8600 * 9.81);
 }
 
@@ -122,8 +122,8 @@ TEST(Interaction, SmoothTrackForceDoesNotDependOnTheMesh) {
   auto run = [&](const std::string& h) {
     const auto c = config::read_case_text(kFlatCase, "test",
                                           {"vehicle.flats=[]", "track.element_length=\"" + h + "\""});
-    const auto pr = prepare_run(c);
-    return simulate(pr.model, pr.settings);
+    const auto pr = pipeline::build(c);
+    return simulate(pr.interaction, pr.settings);
   };
   const auto a = run("0.12 m"), b = run("0.1 m");
   const double P = a.wheels[0].static_force_N;
@@ -163,8 +163,8 @@ TEST(Interaction, JointImpactIsMeshIndependent) {
                                           {"run.start_position=\"-0.3 m\"", "run.travel_distance=\"0.6 m\"",
                                            "sound.enabled=false",
                                            std::string("track.elements_per_wavelength=") + epw});
-    const auto pr = prepare_run(c);
-    return simulate(pr.model, pr.settings).wheels[0].peak_force_N;
+    const auto pr = pipeline::build(c);
+    return simulate(pr.interaction, pr.settings).wheels[0].peak_force_N;
   };
   const double a = peak("8"), b = peak("16");
   EXPECT_GT(a, 1.1 * 84366.0);

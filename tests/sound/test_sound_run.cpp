@@ -7,12 +7,13 @@
 
 #include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case_io.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 
 using namespace railnoise;
 
 namespace {
 struct Run {
-  dynamics::PreparedRun pr;
+  pipeline::Model pr;
   dynamics::InteractionResult r;
 };
 Run run_flat_case(std::vector<std::string> sets, const char* start = "-0.4 m", const char* travel = "0.8 m") {
@@ -20,8 +21,8 @@ Run run_flat_case(std::vector<std::string> sets, const char* start = "-0.4 m", c
                            std::string("run.travel_distance=\"") + travel + "\"",
                            "run.max_frequency=\"5 kHz\"", "sound.enabled=true", "sound.compare_without_flats=false"});
   const auto c = config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sets);
-  Run out{dynamics::prepare_run(c), {}};
-  out.r = dynamics::simulate(out.pr.model, out.pr.settings);
+  Run out{pipeline::build(c), {}};
+  out.r = dynamics::simulate(out.pr.interaction, out.pr.settings);
   return out;
 }
 double band_level(const acoustics::ReceiverSound& rs, const signal::BandSet& bands, double lo, double hi) {
@@ -35,9 +36,9 @@ double band_level(const acoustics::ReceiverSound& rs, const signal::BandSet& ban
 
 TEST(SoundRun, VibrationFieldConservesEnergyBetweenTimeAndBands) {
   const auto run = run_flat_case({});
-  const auto vf = acoustics::vibration_field(run.pr, run.r);
+  const auto vf = pipeline::vibration_field(run.pr, run.r);
   ASSERT_GT(vf.bands.size(), 10u);
-  ASSERT_EQ(vf.rail_ms.size(), run.r.field_rail_v.size());
+  ASSERT_EQ(vf.rail_ms.size(), run.r.field.rail_v.size());
   // The bands hold part of each mean square (the rest lies below 2/T or above max_frequency),
   // never more (Parseval of the periodogram).
   EXPECT_LE(vf.rail_mean_square_in_bands, vf.rail_mean_square_total * (1 + 1e-9));
@@ -46,7 +47,7 @@ TEST(SoundRun, VibrationFieldConservesEnergyBetweenTimeAndBands) {
 
 TEST(SoundRun, RadiatedPowerStaysBelowTheMechanicalInput) {
   const auto run = run_flat_case({"sound.both_rails=false"});
-  const auto s = acoustics::compute_sound(run.pr, run.r);
+  const auto s = pipeline::sound(run.pr, run.r);
   double W = 0;
   for (std::size_t b = 0; b < s.bands.size(); ++b) W += s.power_rail_W[b] + s.power_sleepers_W[b];
   EXPECT_GT(W, 0.0);
@@ -67,7 +68,7 @@ TEST(SoundRun, FlatRaisesTheNoiseAboveNotBelow250Hz) {
   // 2 m of travel: T = 48 ms, bands from 50 Hz are resolved.
   const auto with = run_flat_case({}, "-1 m", "2 m");
   const auto without = run_flat_case({"vehicle.flats=[]"}, "-1 m", "2 m");
-  const auto a = acoustics::compute_sound(with.pr, with.r), b = acoustics::compute_sound(without.pr, without.r);
+  const auto a = pipeline::sound(with.pr, with.r), b = pipeline::sound(without.pr, without.r);
   ASSERT_FALSE(a.receivers.empty());
   const auto& ra = a.receivers[0];
   const auto& rb = b.receivers[0];
@@ -85,9 +86,9 @@ TEST(SoundRun, RollingNoiseRisesAbout30LogV) {
         {"vehicle.flats=[]", "track.irregularity=\"fra5\"", "track.roughness=\"sato\"", "run.max_frequency=\"5 kHz\"",
          std::string("run.speed=\"") + speed + "\"", "run.start_position=\"-1 m\"", "run.travel_distance=\"2 m\"",
          "sound.enabled=true", "sound.compare_without_flats=false", "sound.passby_model=false"});
-    const auto pr = dynamics::prepare_run(c);
-    const auto r = dynamics::simulate(pr.model, pr.settings);
-    return acoustics::compute_sound(pr, r).receivers.at(0).LAeq_dB;
+    const auto pr = pipeline::build(c);
+    const auto r = dynamics::simulate(pr.interaction, pr.settings);
+    return pipeline::sound(pr, r).receivers.at(0).LAeq_dB;
   };
   const double slope = (level("160 km/h") - level("80 km/h")) / std::log10(2.0);
   EXPECT_GT(slope, 20.0);
@@ -99,7 +100,7 @@ TEST(SoundRun, UserRailSectionIsValidated) {
   auto problems = [](std::vector<std::string> sets) {
     const auto r = config::try_read_case_text("name = \"s\"\n[sound]\nenabled = true\n", "s.toml", sets);
     EXPECT_TRUE(r.problems.empty());
-    return dynamics::validate_case(r.c);
+    return pipeline::validate_case(r.c);
   };
   const auto bad_size = problems({"sound.rail_section_y=[\"0 mm\", \"35 mm\", \"0 mm\"]", "sound.rail_section_z=[\"0 mm\"]"});
   ASSERT_EQ(bad_size.size(), 1u);

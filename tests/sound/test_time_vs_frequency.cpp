@@ -13,7 +13,7 @@
 
 #include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case_io.hpp"
-#include "railnoise/frequency/case_model.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 #include "railnoise/output/spectra.hpp"
 
 using namespace railnoise;
@@ -27,17 +27,17 @@ TEST(TimeVsFrequency, RollingNoiseAgrees) {
   sf.push_back("run.domain=\"frequency\"");
   const auto cf = config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sf);
 
-  const auto pt = dynamics::prepare_run(ct);
-  const auto rt = dynamics::simulate(pt.model, pt.settings);
-  const auto st = acoustics::compute_sound(pt, rt);
-  const auto pf = dynamics::prepare_run(cf);
-  const auto cs = frequency::case_spectra(pf);
-  const auto fdv = frequency::case_vibration(pf, cs);
-  const auto sfr = acoustics::compute_sound(pf, acoustics::vibration_field(fdv));
+  const auto pt = pipeline::build(ct);
+  const auto rt = dynamics::simulate(pt.interaction, pt.settings);
+  const auto st = pipeline::sound(pt, rt);
+  const auto pf = pipeline::build(cf);
+  const auto cs = pipeline::case_spectra(pf);
+  const auto fdv = pipeline::case_vibration(pf, cs);
+  const auto sfr = pipeline::sound(pf, frequency::vibration_field(fdv));
   EXPECT_NEAR(st.receivers.at(0).LAeq_dB, sfr.receivers.at(0).LAeq_dB, 2.0);
 
   // Contact force per band.
-  const auto table = output::run_band_table(pt, rt);
+  const auto table = output::run_band_table(rt, pt.resolved.run.max_frequency_Hz);
   const auto& force = table.signals.at(0);  // contact_force_N[wheel1]
   ASSERT_NE(force.name.find("contact_force"), std::string::npos);
   int compared = 0;
@@ -72,9 +72,9 @@ TEST(TimeVsFrequency, BandsAgreeWithin1dBAveragedOverSeeds) {
     auto sets = base;
     sets.push_back("track.roughness_seed=" + std::to_string(seed));
     const auto c = config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sets);
-    const auto pr = dynamics::prepare_run(c);
-    const auto r = dynamics::simulate(pr.model, pr.settings);
-    const auto table = output::run_band_table(pr, r);
+    const auto pr = pipeline::build(c);
+    const auto r = dynamics::simulate(pr.interaction, pr.settings);
+    const auto table = output::run_band_table(r, pr.resolved.run.max_frequency_Hz);
     const auto find = [&](const char* what) {
       for (const auto& s : table.signals)
         if (s.name.find(what) == 0) return &s;
@@ -91,8 +91,8 @@ TEST(TimeVsFrequency, BandsAgreeWithin1dBAveragedOverSeeds) {
   }
   auto sets = base;
   sets.push_back("run.domain=\"frequency\"");
-  const auto pf = dynamics::prepare_run(config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sets));
-  const auto fdv = frequency::case_vibration(pf, frequency::case_spectra(pf));
+  const auto pf = pipeline::build(config::read_case_file(RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml", sets));
+  const auto fdv = pipeline::case_vibration(pf, pipeline::case_spectra(pf));
   int compared = 0;
   for (std::size_t q = 0; q < fdv.bands.size(); ++q) {
     const auto& band = fdv.bands.bands[q];

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// From the vibration of a time-domain run to sound at receivers (issue 4):
+// From a vibration field to sound at receivers (issue 4). Knows neither solver nor the case:
 //   vibration field (band mean-square velocities of rail points, sleepers, wheels)
 //   -> radiation efficiencies (2D BEM rail section, baffled-piston sleepers, sphere-equivalent wheel)
 //   -> sound power per component and band, W = rho c sigma S <v^2>
@@ -12,30 +12,26 @@
 #include <string>
 #include <vector>
 
+#include "railnoise/acoustics/options.hpp"
 #include "railnoise/acoustics/propagation/geometry.hpp"
-#include "railnoise/dynamics/interaction.hpp"
-#include "railnoise/dynamics/setup.hpp"
-#include "railnoise/frequency/rolling.hpp"
+#include "railnoise/field/vibration_field.hpp"
 #include "railnoise/signal/bands.hpp"
 
 namespace railnoise::acoustics {
 
-// Band mean squares of the surface velocities over the whole run (rectangular window, T = run
-// time; Parseval: the bands plus the power outside them equal the mean square of each signal).
-struct VibrationField {
-  signal::BandSet bands;
-  double duration_s = 0, sampling_rate_Hz = 0;
-  std::vector<double> rail_x_m, rail_dx_m;           // field points and their tributary lengths
-  std::vector<std::vector<double>> rail_ms;          // [point][band], (m/s)^2
-  std::vector<double> sleeper_x_m;
-  std::vector<std::vector<double>> sleeper_ms;       // [sleeper][band]
-  std::vector<std::vector<double>> wheel_ms;         // [wheel][band], radial (= vertical) velocity
-  double rail_mean_square_total = 0;                 // sum over points of dx * whole-record mean square
-  double rail_mean_square_in_bands = 0;              // the same, summed over the bands
+using field::VibrationField;
+
+// Where the sources are and how big: what the sound stage needs of the track and the vehicle.
+struct SourceGeometry {
+  std::string rail_section = "54E1";    // rail name; 54E1 and 60E1 have 2D BEM sections
+  double rail_head_width_m = 0.070, rail_foot_width_m = 0.140;
+  bool slab_track = false;              // the slab radiates instead of sleepers
+  double slab_width_m = 1.3;            // per rail (half the slab)
+  double support_spacing_m = 0.6;       // sleeper (fastening) spacing
+  double wheel_radius_m = 0.46;
+  std::vector<double> wheel_start_x_m;  // wheel centres at t = 0, one per wheel of the field
+  double speed_m_per_s = 0;             // the wheels move at this speed for the field's duration
 };
-VibrationField vibration_field(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
-// The same field from the frequency-domain model.
-VibrationField vibration_field(const frequency::FrequencyDomainVibration& f);
 
 struct ComponentLevels {
   std::string component;          // rail, sleepers, wheel, total
@@ -63,12 +59,15 @@ struct SoundResult {
   std::vector<std::string> warnings;
 };
 
-SoundResult compute_sound(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
-// From a vibration field alone (e.g. the frequency-domain model): no pass-by history, no L_AFmax,
-// no input power. The wheels move from their start positions at the run's speed for T.
-SoundResult compute_sound(const dynamics::PreparedRun& pr, const VibrationField& vf);
+// Sound at the receivers from a vibration field. With the velocity histories of a time-domain run
+// the efficiency model also gives the pass-by level history and L_AFmax; without (the frequency
+// domain) L_AFmax is NaN. track_input_power_W is left 0: the caller knows the contact forces.
+SoundResult compute_sound(const VibrationField& vf, const SourceGeometry& geometry, const SoundOptions& options,
+                          const std::vector<Receiver>& receivers,
+                          const field::VelocityHistories* histories = nullptr);
 
-// The receivers a case asks for (presets and its own list).
-std::vector<Receiver> case_receivers(const config::Case& c);
+// The receivers the options ask for: the presets (ISO 3095; seed 000's around the joint at
+// joint_x_m) and the user's list.
+std::vector<Receiver> receivers(const SoundOptions& options, double joint_x_m);
 
 }  // namespace railnoise::acoustics

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -417,7 +418,7 @@ struct TomlTree {
 
 std::string number(double x) { return fmt::format("{:.12g}", x); }
 
-std::string quoted(const std::string& s) {
+std::string toml_quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\') out += '\\';
@@ -444,7 +445,7 @@ class Writer final : public FieldVisitor {
     add(key, value ? "true" : "false", "");
   }
   void text(const char* key, std::string& value, const std::vector<std::string>&, const char*) override {
-    add(key, quoted(value), "");
+    add(key, toml_quoted(value), "");
   }
   void quantity_list(const char* key, std::vector<double>& values, units::Dimension dim, Rule,
                      const char*) override {
@@ -516,7 +517,7 @@ class DocWriter final : public FieldVisitor {
       for (auto& c : choices) list += (list.empty() ? "" : ", ") + fmt::format("`{}`", c);
       d += fmt::format(" One of {}.", list);
     }
-    row(key, "string", value.empty() ? "\"\"" : quoted(value), d.c_str(), Rule{});
+    row(key, "string", value.empty() ? "\"\"" : toml_quoted(value), d.c_str(), Rule{});
   }
   void quantity_list(const char* key, std::vector<double>& values, units::Dimension dim, Rule rule,
                      const char* doc) override {
@@ -616,7 +617,7 @@ ReadResult try_read_case_text(const std::string& toml_text, const std::string& f
   for (const auto& o : overrides) apply_override(root, o, r.problems, overridden);
   Reader reader(root, file, r.c.sources, r.problems);
   reader.overridden = overridden;
-  r.c.visit(reader);
+  visit(reader, r.c);
   reader.finish();
   return r;
 }
@@ -636,10 +637,27 @@ Case read_case_file(const std::string& path, const std::vector<std::string>& ove
   return read_case_text(ss.str(), path, overrides);
 }
 
+std::vector<std::string> case_folders(const std::vector<std::string>& extra_folders) {
+  std::vector<std::string> dirs = extra_folders;
+  dirs.push_back(std::string(RAILNOISE_SOURCE_DIR) + "/cases");
+  return dirs;
+}
+
+std::string find_case_file(const std::string& arg, const std::vector<std::string>& extra_folders) {
+  namespace fs = std::filesystem;
+  if (fs::exists(arg)) return arg;
+  for (const auto& d : case_folders(extra_folders)) {
+    const fs::path p = fs::path(d) / (arg + (arg.ends_with(".toml") ? "" : ".toml"));
+    if (fs::exists(p)) return p.string();
+  }
+  throw InputError(Diagnostic{arg, 0, 0, "", "",
+                              "no such case file, and no bundled case of that name (see `railnoise cases`)"});
+}
+
 std::string write_resolved_case(Case c) {
   TomlTree root;
   Writer w(root);
-  c.visit(w);
+  visit(w, c);
   std::string out =
       "# railnoise resolved case: every value used by the run, in SI units (unit in the comment).\n";
   print_tree(root, "", false, out);
@@ -649,7 +667,7 @@ std::string write_resolved_case(Case c) {
 std::string case_format_reference() {
   Case c;
   DocWriter d;
-  c.visit(d);
+  visit(d, c);
   return "# Case file format\n\n"
          "Case files are TOML. Numbers are SI; strings with units are accepted everywhere a "
          "quantity is expected (`\"100 km/h\"`, `\"1300 MN/m\"`, `\"45000 N s/m\"`, `\"6 mm\"`, "

@@ -25,6 +25,12 @@ struct ReadResult {
 ReadResult try_read_case_text(const std::string& toml_text, const std::string& file,
                               const std::vector<std::string>& overrides = {});
 
+// A case argument: a file path, or the name of a bundled case (with or without .toml), looked up
+// in extra_folders and then in the source tree's cases/. InputError if none exists.
+std::string find_case_file(const std::string& arg, const std::vector<std::string>& extra_folders = {});
+// The folders bundled cases are looked up in (extra_folders first).
+std::vector<std::string> case_folders(const std::vector<std::string>& extra_folders = {});
+
 // Every value of the case in SI, with units as comments: case.resolved.toml.
 std::string write_resolved_case(Case c);
 

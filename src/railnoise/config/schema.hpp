@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // One list of fields per options struct drives reading, validation, echoing the resolved case and
-// the documentation (docs/case-format.md). Each options struct has
-//     void visit(FieldVisitor& v);
+// the documentation (docs/case-format.md). For each options struct, config/case.hpp declares
+//     void visit(FieldVisitor& v, Options& o);
 // that names every field once, with its unit, default (the member initialiser), rule and meaning.
 #pragma once
 
@@ -61,7 +61,7 @@ class FieldVisitor {
 template <class T>
 void visit_table(FieldVisitor& v, const char* key, T& item, const char* doc) {
   if (v.begin_table(key, doc)) {
-    item.visit(v);
+    visit(v, item);
     v.end_table();
   }
 }
@@ -72,7 +72,7 @@ void visit_array(FieldVisitor& v, const char* key, std::vector<T>& items, const 
   items.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     v.begin_item(i);
-    items[i].visit(v);
+    visit(v, items[i]);
     v.end_item();
   }
   v.end_array();

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "railnoise/config/case.hpp"
+#include "railnoise/track/fe_track.hpp"
 
 namespace railnoise::dynamics {
 
@@ -25,7 +25,6 @@ struct Resonance {
 };
 
 struct FrfResult {
-  config::Case resolved;
   std::vector<double> f_Hz;
   std::vector<FrfCurve> curves;
   std::vector<Resonance> resonances;
@@ -35,7 +34,12 @@ struct FrfResult {
   double element_length_m = 0, track_length_m = 0;
 };
 
-FrfResult compute_frf(const config::Case& c);
+// Receptances of the track (wheel removed) driven at each point in turn, with the response at
+// every point (point and transfer receptances), at the frequencies f_Hz; the rail's material loss
+// factor as hysteretic damping i eta K_rail.
+std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T, double rail_loss_factor,
+                                           const std::vector<double>& points_m, const std::vector<std::string>& names,
+                                           const std::vector<double>& f_Hz);
 
 // Local maxima of |H| (interior points higher than both neighbours).
 std::vector<double> receptance_peaks(const std::vector<double>& f, const std::vector<std::complex<double>>& H);

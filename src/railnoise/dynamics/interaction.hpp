@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "railnoise/excitation/rolling_circle.hpp"
+#include "railnoise/field/vibration_field.hpp"
 #include "railnoise/track/fe_track.hpp"
 #include "railnoise/vehicle/vehicle_model.hpp"
 
@@ -67,13 +68,11 @@ struct InteractionResult {
   std::vector<WheelHistory> wheels;
   std::vector<std::string> probe_names;
   std::vector<PointHistory> probes;
-  // Vibration field (when requested): velocity histories [point][recorded instant] (m/s).
-  std::vector<double> field_rail_x_m;
-  std::vector<std::vector<double>> field_rail_v;
-  std::vector<double> field_sleeper_x_m;
-  std::vector<std::vector<double>> field_sleeper_v;
+  // Vibration field (when requested): velocity histories of the field points, for the sound stage.
+  field::VelocityHistories field;
   double dt_s = 0;
   std::size_t steps = 0;
+  int record_every = 1;  // recorded instants are every record_every-th step
   double wall_time_s = 0;
   Eigen::VectorXd static_track_displacement;  // u at equilibrium
 };
@@ -94,6 +93,9 @@ using ProgressCallback = std::function<void(double fraction, double simulated_s,
 
 InteractionResult simulate(const InteractionModel& m, const SolverSettings& s,
                            const ProgressCallback& progress = {});
+
+// Time mean of F v_rail at the contacts: the power the contact forces deliver to the track (W).
+double track_input_power(const InteractionResult& r);
 
 // Solves F = C_H max(delta0 - a F, 0)^{3/2} for F >= 0 (a >= 0): Newton on the penetration,
 // delta + a C_H delta^{3/2} = delta0, which is convex and increasing, so it converges monotonically.

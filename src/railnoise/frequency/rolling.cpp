@@ -58,11 +58,32 @@ cplx rail_point_receptance(const RailModel& rail, double omega, double x_force_m
   return continuous_waves(rail, omega).receptance(0.0);
 }
 
-InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const RailModel& rail,
-                                       const signal::BandSet& bands, const InteractionOptions& opt) {
-  check_bands(bands);
-  if (opt.points_per_band < 1)
-    input_error("frequency.points_per_band", opt.points_per_band, "must be >= 1");
+namespace {
+
+// What every band of interaction_spectra needs, fixed once per call.
+struct InteractionSetup {
+  const WheelModel& wheel;
+  const RailModel& rail;
+  cplx aC;                             // contact receptance
+  bool discrete;                       // discrete-support rail
+  std::vector<double> xg;              // EN 15461 grid: offsets from the accelerometer (m)
+  std::vector<double> load_x;          // load positions averaged over (m)
+  double x0;                           // accelerometer position (m)
+  std::vector<double> x_resp;          // x0 + xg (m)
+  const SupportProperties* sleeper;    // sleeper under the pad, if any
+  const SlabTrack* slab;               // slab track, if it is one
+  int np;                              // points per band
+  double inv_np, inv_nl;               // 1/np, 1/(number of load positions)
+};
+
+// Per-frequency results of one band.
+struct BandSamples {
+  std::vector<double> f, F2, W2, R2, bw, be, T2;
+  std::vector<double> A2;  // band mean of w^2 |transfer receptance|^2 at each grid point
+};
+
+InteractionSetup make_setup(const WheelModel& wheel, double kH, const RailModel& rail,
+                            const InteractionOptions& opt) {
   const cplx aC = contact_receptance(kH);
   const bool discrete = is_discrete(rail);
   if (discrete && (opt.decay == DecaySource::propagating_wave || opt.decay == DecaySource::energy))
@@ -83,93 +104,131 @@ InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const
   std::vector<double> x_resp(xg.size());
   for (std::size_t n = 0; n < xg.size(); ++n) x_resp[n] = x0 + xg[n];
 
-  const SupportProperties* sleeper = sleeper_support(rail);
-  InteractionSpectra s;
-  s.bands = bands;
-  s.rail_model = rail_model_name(rail);
-  const SlabTrack* slab = std::get_if<SlabTrack>(&rail);
-  // Slab track: the "sleeper" field is the slab under the rail, through the slab/rail
-  // displacement ratio at the load, decaying along the track like the rail.
-  s.has_sleepers = sleeper != nullptr || slab != nullptr;
-  s.en15461_floor_dB_per_m = en15461_floor_dB_per_m(xg);
-  s.decay_used = opt.decay == DecaySource::automatic
-                     ? (discrete ? DecaySource::en15461 : DecaySource::propagating_wave)
-                     : opt.decay;
-
   const int np = opt.points_per_band;
   const double inv_np = 1.0 / np;
   const double inv_nl = 1.0 / static_cast<double>(load_x.size());
-  for (const signal::Band& band : bands.bands) {
-    std::vector<double> f(np), F2(np, 0.0), W2(np, 0.0), R2(np, 0.0), bw(np, kNaN), be(np, kNaN), T2(np, 0.0);
-    std::vector<double> A2(xg.size(), 0.0);
-    for (int i = 0; i < np; ++i) {
-      f[i] = band.lower + (i + 0.5) * (band.upper - band.lower) * inv_np;
-      const double w = 2.0 * std::numbers::pi * f[i];
-      const cplx aW = wheel_receptance(wheel, w);
-      if (discrete) {
-        const auto& d = std::get<DiscreteTrack>(rail);
-        for (double xF : load_x) {
-          const ContactResponse c = contact_response(aW, discrete_point_receptance(d, w, xF), aC, w);
-          F2[i] += std::norm(c.force_per_roughness) * inv_nl;
-          W2[i] += std::norm(c.wheel_velocity) * inv_nl;
-          R2[i] += std::norm(c.rail_velocity) * inv_nl;
-        }
-        const std::vector<cplx> a = discrete_transfer_receptances(d, w, x0, x_resp);
-        for (std::size_t n = 0; n < a.size(); ++n) A2[n] += w * w * std::norm(a[n]) * inv_np;
-      } else {
-        const WaveSum ws = continuous_waves(rail, w);
-        const ContactResponse c = contact_response(aW, ws.receptance(0.0), aC, w);
-        F2[i] = std::norm(c.force_per_roughness);
-        W2[i] = std::norm(c.wheel_velocity);
-        R2[i] = std::norm(c.rail_velocity);
-        bw[i] = ws.propagating_decay_per_m();
-        be[i] = ws.energy_decay_per_m();
-        for (std::size_t n = 0; n < xg.size(); ++n)
-          A2[n] += w * w * std::norm(ws.receptance(xg[n])) * inv_np;
-      }
-      if (sleeper) T2[i] = std::norm(sleeper_transmissibility(*sleeper, w));
-      if (slab) T2[i] = std::norm(slab_track_slab_receptance(*slab, w, 0.0) / continuous_waves(rail, w).receptance(0.0));
-    }
-    const double dr_en = en15461_decay_rate_dB_per_m(A2, xg);
-    // Band decay rates of the per-frequency betas, weighted as the field integral:
-    // DR_band = 8.686 sum |v0|^2 / sum (|v0|^2 / beta).
-    auto band_dr = [&](const std::vector<double>& beta) {
-      if (discrete) return kNaN;
-      double num = 0.0, den = 0.0;
-      for (int i = 0; i < np; ++i) {
-        if (!(beta[i] > 0.0)) return 0.0;
-        num += R2[i];
-        den += R2[i] / beta[i];
-      }
-      return decay_rate_dB_per_m_from_beta(num / den);
-    };
-    const double dr_w = band_dr(bw), dr_e = band_dr(be);
-    std::vector<double> beta(np);
-    double dr_used = 0.0;
-    switch (s.decay_used) {
-      case DecaySource::propagating_wave: beta = bw; dr_used = dr_w; break;
-      case DecaySource::energy: beta = be; dr_used = dr_e; break;
-      default:
-        std::fill(beta.begin(), beta.end(), beta_from_decay_rate(dr_en));
-        dr_used = dr_en;
-        break;
-    }
-    for (double b : beta)
-      if (!(b > 0.0))
-        input_error("track.loss_factor", band.label,
-                    "the rail vibration does not decay in this band (a lossless track): give the "
-                    "rail, pads or supports a loss factor or damping");
-    s.frequency_Hz.push_back(std::move(f));
-    s.force2.push_back(std::move(F2));
-    s.wheel_v2.push_back(std::move(W2));
-    s.rail_v2.push_back(std::move(R2));
-    s.beta_per_m.push_back(std::move(beta));
-    s.sleeper_T2.push_back(std::move(T2));
-    s.decay_rate_dB_per_m.push_back(dr_used);
-    s.decay_rate_wave_dB_per_m.push_back(dr_w);
-    s.decay_rate_energy_dB_per_m.push_back(dr_e);
-    s.decay_rate_en15461_dB_per_m.push_back(dr_en);
+  return {wheel, rail, aC, discrete, std::move(xg), std::move(load_x), x0, std::move(x_resp),
+          sleeper_support(rail), std::get_if<SlabTrack>(&rail), np, inv_np, inv_nl};
+}
+
+// Frequency i of a discrete-support rail: contact response averaged over the load positions.
+void sample_discrete(const InteractionSetup& c, int i, double w, cplx aW, BandSamples& b) {
+  const auto& d = std::get<DiscreteTrack>(c.rail);
+  for (double xF : c.load_x) {
+    const ContactResponse r = contact_response(aW, discrete_point_receptance(d, w, xF), c.aC, w);
+    b.F2[i] += std::norm(r.force_per_roughness) * c.inv_nl;
+    b.W2[i] += std::norm(r.wheel_velocity) * c.inv_nl;
+    b.R2[i] += std::norm(r.rail_velocity) * c.inv_nl;
   }
+  const std::vector<cplx> a = discrete_transfer_receptances(d, w, c.x0, c.x_resp);
+  for (std::size_t n = 0; n < a.size(); ++n) b.A2[n] += w * w * std::norm(a[n]) * c.inv_np;
+}
+
+// Frequency i of a continuous (or slab) rail: contact response and the waves' decay rates.
+void sample_continuous(const InteractionSetup& c, int i, double w, cplx aW, BandSamples& b) {
+  const WaveSum ws = continuous_waves(c.rail, w);
+  const ContactResponse r = contact_response(aW, ws.receptance(0.0), c.aC, w);
+  b.F2[i] = std::norm(r.force_per_roughness);
+  b.W2[i] = std::norm(r.wheel_velocity);
+  b.R2[i] = std::norm(r.rail_velocity);
+  b.bw[i] = ws.propagating_decay_per_m();
+  b.be[i] = ws.energy_decay_per_m();
+  for (std::size_t n = 0; n < c.xg.size(); ++n)
+    b.A2[n] += w * w * std::norm(ws.receptance(c.xg[n])) * c.inv_np;
+}
+
+// The np frequencies of one band, at the centres of np equal parts of it.
+BandSamples sample_band(const InteractionSetup& c, const signal::Band& band) {
+  const int np = c.np;
+  BandSamples b;
+  b.f.resize(np);
+  b.F2.assign(np, 0.0);
+  b.W2.assign(np, 0.0);
+  b.R2.assign(np, 0.0);
+  b.bw.assign(np, kNaN);
+  b.be.assign(np, kNaN);
+  b.T2.assign(np, 0.0);
+  b.A2.assign(c.xg.size(), 0.0);
+  for (int i = 0; i < np; ++i) {
+    b.f[i] = band.lower + (i + 0.5) * (band.upper - band.lower) * c.inv_np;
+    const double w = 2.0 * std::numbers::pi * b.f[i];
+    const cplx aW = wheel_receptance(c.wheel, w);
+    if (c.discrete) {
+      sample_discrete(c, i, w, aW, b);
+    } else {
+      sample_continuous(c, i, w, aW, b);
+    }
+    if (c.sleeper) b.T2[i] = std::norm(sleeper_transmissibility(*c.sleeper, w));
+    if (c.slab)
+      b.T2[i] = std::norm(slab_track_slab_receptance(*c.slab, w, 0.0) / continuous_waves(c.rail, w).receptance(0.0));
+  }
+  return b;
+}
+
+// Band decay rate of the per-frequency betas, weighted as the field integral:
+// DR_band = 8.686 sum |v0|^2 / sum (|v0|^2 / beta).
+double band_decay_rate(const std::vector<double>& beta, const std::vector<double>& R2, bool discrete) {
+  if (discrete) return kNaN;
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < beta.size(); ++i) {
+    if (!(beta[i] > 0.0)) return 0.0;
+    num += R2[i];
+    den += R2[i] / beta[i];
+  }
+  return decay_rate_dB_per_m_from_beta(num / den);
+}
+
+// Decay rates of one band, the beta of the chosen decay source, and the band's results into s.
+void append_band(InteractionSpectra& s, const signal::Band& band, BandSamples b, const InteractionSetup& c) {
+  const double dr_en = en15461_decay_rate_dB_per_m(b.A2, c.xg);
+  const double dr_w = band_decay_rate(b.bw, b.R2, c.discrete), dr_e = band_decay_rate(b.be, b.R2, c.discrete);
+  std::vector<double> beta(c.np);
+  double dr_used = 0.0;
+  switch (s.decay_used) {
+    case DecaySource::propagating_wave: beta = b.bw; dr_used = dr_w; break;
+    case DecaySource::energy: beta = b.be; dr_used = dr_e; break;
+    default:
+      std::fill(beta.begin(), beta.end(), beta_from_decay_rate(dr_en));
+      dr_used = dr_en;
+      break;
+  }
+  for (double x : beta)
+    if (!(x > 0.0))
+      input_error("track.loss_factor", band.label,
+                  "the rail vibration does not decay in this band (a lossless track): give the "
+                  "rail, pads or supports a loss factor or damping");
+  s.frequency_Hz.push_back(std::move(b.f));
+  s.force2.push_back(std::move(b.F2));
+  s.wheel_v2.push_back(std::move(b.W2));
+  s.rail_v2.push_back(std::move(b.R2));
+  s.beta_per_m.push_back(std::move(beta));
+  s.sleeper_T2.push_back(std::move(b.T2));
+  s.decay_rate_dB_per_m.push_back(dr_used);
+  s.decay_rate_wave_dB_per_m.push_back(dr_w);
+  s.decay_rate_energy_dB_per_m.push_back(dr_e);
+  s.decay_rate_en15461_dB_per_m.push_back(dr_en);
+}
+}  // namespace
+
+InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const RailModel& rail,
+                                       const signal::BandSet& bands, const InteractionOptions& opt) {
+  check_bands(bands);
+  if (opt.points_per_band < 1)
+    input_error("frequency.points_per_band", opt.points_per_band, "must be >= 1");
+  const InteractionSetup c = make_setup(wheel, kH, rail, opt);
+
+  InteractionSpectra s;
+  s.bands = bands;
+  s.rail_model = rail_model_name(rail);
+  // Slab track: the "sleeper" field is the slab under the rail, through the slab/rail
+  // displacement ratio at the load, decaying along the track like the rail.
+  s.has_sleepers = c.sleeper != nullptr || c.slab != nullptr;
+  s.en15461_floor_dB_per_m = en15461_floor_dB_per_m(c.xg);
+  s.decay_used = opt.decay == DecaySource::automatic
+                     ? (c.discrete ? DecaySource::en15461 : DecaySource::propagating_wave)
+                     : opt.decay;
+
+  for (const signal::Band& band : bands.bands) append_band(s, band, sample_band(c, band), c);
   return s;
 }
 
@@ -301,6 +360,21 @@ FrequencyDomainVibration frequency_domain_vibration(const InteractionSpectra& s,
   for (std::size_t j = 0; j < out.rail_ms.size(); ++j)
     for (double v : out.rail_ms[j]) out.rail_mean_square_in_bands += out.rail_dx_m[j] * v;
   return out;
+}
+
+field::VibrationField vibration_field(const FrequencyDomainVibration& f) {
+  field::VibrationField v;
+  v.bands = f.bands;
+  v.duration_s = f.duration_s;
+  v.rail_x_m = f.rail_x_m;
+  v.rail_dx_m = f.rail_dx_m;
+  v.rail_ms = f.rail_ms;
+  v.sleeper_x_m = f.sleeper_x_m;
+  v.sleeper_ms = f.sleeper_ms;
+  v.wheel_ms = f.wheel_ms;
+  v.rail_mean_square_in_bands = f.rail_mean_square_in_bands;
+  v.rail_mean_square_total = f.rail_mean_square_in_bands;
+  return v;
 }
 
 }  // namespace railnoise::frequency

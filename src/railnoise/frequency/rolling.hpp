@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "railnoise/field/vibration_field.hpp"
 #include "railnoise/frequency/receptance.hpp"
 #include "railnoise/signal/bands.hpp"
 
@@ -100,8 +101,8 @@ struct FieldLayout {
   double duration_s = 0.0;
 };
 
-// Mirrors acoustics::VibrationField (same names for bands, rail_x_m, rail_dx_m, rail_ms,
-// sleeper_x_m, sleeper_ms, wheel_ms) so the radiation stage can take either.
+// The field of the frequency-domain model, with the contact quantities; vibration_field() gives
+// the field::VibrationField the sound stage takes (the same type as the time-domain path's).
 struct FrequencyDomainVibration {
   signal::BandSet bands;
   double speed_m_per_s = 0.0, duration_s = 0.0;
@@ -122,5 +123,8 @@ struct FrequencyDomainVibration {
 FrequencyDomainVibration frequency_domain_vibration(const InteractionSpectra& s,
                                                     std::span<const double> roughness_ms,
                                                     const FieldLayout& layout);
+
+// The vibration field the sound stage takes (band mean squares; no histories).
+field::VibrationField vibration_field(const FrequencyDomainVibration& f);
 
 }  // namespace railnoise::frequency

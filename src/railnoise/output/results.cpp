@@ -7,10 +7,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "railnoise/config/case_io.hpp"
-#include "railnoise/output/sound_output.hpp"
 #include "railnoise/core/error.hpp"
-#include "railnoise/output/spectra.hpp"
 
 namespace railnoise::output {
 
@@ -29,56 +26,6 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   fs::rename(tmp, p);
 }
 
-std::string results_directory(const config::Case& c, const std::string& out_option) {
-  if (!out_option.empty()) return out_option;
-  if (!c.output.directory.empty()) return c.output.directory;
-  return "results/" + c.name;
-}
-
-nlohmann::json run_summary(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r) {
-  using nlohmann::json;
-  json j;
-  j["railnoise_version"] = RAILNOISE_VERSION;
-  j["case"] = pr.resolved.name;
-  json wheels = json::array();
-  for (const auto& w : r.wheels)
-    wheels.push_back({{"name", w.name},
-                      {"static_contact_force_N", w.static_force_N},
-                      {"peak_contact_force_N", w.peak_force_N},
-                      {"min_contact_force_N", w.min_force_N},
-                      {"contact_loss_duration_s", w.contact_loss_s},
-                      {"x_at_peak_m", w.x_at_peak_m},
-                      {"t_at_peak_s", w.t_at_peak_s}});
-  j["wheels"] = wheels;
-  const auto& T = *pr.track;
-  j["run"] = {{"scheme", pr.resolved.run.scheme},
-              {"dt_s", r.dt_s},
-              {"steps", r.steps},
-              {"simulated_time_s", r.dt_s * static_cast<double>(r.steps)},
-              {"wall_time_s", r.wall_time_s},
-              {"max_frequency_Hz", pr.resolved.run.max_frequency_Hz},
-              {"stable_time_step_s", pr.stable_time_step_s > 0 ? json(pr.stable_time_step_s) : json(nullptr)},
-              {"speed_m_per_s", pr.resolved.run.speed_m_per_s}};
-  j["track"] = {{"rail", pr.rail.name},
-                {"x_min_m", T.x_min()},
-                {"x_max_m", T.x_max()},
-                {"elements", T.element_count()},
-                {"element_length_max_m", T.max_element_length()},
-                {"element_length_min_m", T.min_element_length()},
-                {"bending_wavelength_at_max_frequency_m", pr.bending_wavelength_at_max_frequency_m},
-                {"dofs", T.dof_count()},
-                {"half_bandwidth", T.half_bandwidth()},
-                {"sleepers", T.layout().supports.size()}};
-  j["contact"] = {{"hertz_constant_N_per_m1.5", pr.model.hertz_constant}};
-  j["validity"] = {
-      {"note", "Valid up to max_frequency: the time step gives >= 20 steps per period there, the mesh the "
-               "stated elements per bending wavelength. The rail is vertical-only; wheels are rigid."},
-      {"max_frequency_Hz", pr.resolved.run.max_frequency_Hz}};
-  j["spectra"] = spectra_json(pr, r);
-  j["warnings"] = pr.warnings;
-  return j;
-}
-
 namespace {
 void append_row(std::string& out, const std::vector<const std::vector<double>*>& cols, std::size_t i) {
   for (std::size_t c = 0; c < cols.size(); ++c) {
@@ -89,7 +36,7 @@ void append_row(std::string& out, const std::vector<const std::vector<double>*>&
 }
 }  // namespace
 
-std::string time_history_csv(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r) {
+std::string time_history_csv(const dynamics::InteractionResult& r) {
   std::vector<std::string> names = {"t_s"};
   std::vector<const std::vector<double>*> cols = {&r.t_s};
   auto add = [&](const std::string& n, const std::vector<double>& c) {
@@ -120,26 +67,7 @@ std::string time_history_csv(const dynamics::PreparedRun& pr, const dynamics::In
   for (std::size_t c = 0; c < names.size(); ++c) out += (c ? "," : "") + names[c];
   out += '\n';
   for (std::size_t i = 0; i < r.t_s.size(); ++i) append_row(out, cols, i);
-  (void)pr;
   return out;
-}
-
-void write_run_results(const std::string& dir, const dynamics::PreparedRun& pr,
-                       const dynamics::InteractionResult& r, const acoustics::SoundResult* sound,
-                       const acoustics::SoundResult* sound_without_defects) {
-  write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(pr.resolved));
-  write_file_atomic(dir + "/time_history.csv", time_history_csv(pr, r));
-  write_file_atomic(dir + "/spectra.csv", spectra_csv(pr, r));
-  nlohmann::json summary = run_summary(pr, r);
-  if (sound) {
-    write_sound_results(dir, *sound);
-    summary["sound"] = sound_json(*sound);
-    if (sound_without_defects) {
-      write_file_atomic(dir + "/sound_comparison.csv", sound_comparison_csv(*sound, *sound_without_defects));
-      summary["sound"]["without_defects"] = sound_json(*sound_without_defects)["receivers"];
-    }
-  }
-  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
 }
 
 std::string frf_csv(const dynamics::FrfResult& r) {
@@ -151,22 +79,6 @@ std::string frf_csv(const dynamics::FrfResult& r) {
                      std::abs(c.receptance[i]), std::arg(c.receptance[i]), w * w * std::abs(c.receptance[i]));
     }
   return out;
-}
-
-void write_frf_results(const std::string& dir, const dynamics::FrfResult& r) {
-  write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(r.resolved));
-  write_file_atomic(dir + "/frf.csv", frf_csv(r));
-  nlohmann::json j;
-  j["case"] = r.resolved.name;
-  nlohmann::json res = nlohmann::json::array();
-  for (const auto& x : r.resonances)
-    res.push_back({{"name", x.name}, {"estimate_Hz", x.estimate_Hz}, {"found_Hz", x.found_Hz}, {"curve", x.where}});
-  j["resonances"] = res;
-  j["peaks_above_sleeper_Hz"] = r.peaks_above_sleeper_Hz;
-  j["peaks_mid_span_Hz"] = r.peaks_mid_span_Hz;
-  j["track"] = {{"dofs", r.dofs}, {"element_length_m", r.element_length_m}, {"length_m", r.track_length_m}};
-  j["warnings"] = r.warnings;
-  write_file_atomic(dir + "/frf_summary.json", j.dump(2) + "\n");
 }
 
 }  // namespace railnoise::output

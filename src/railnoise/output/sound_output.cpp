@@ -5,7 +5,6 @@
 
 #include <cmath>
 
-#include "railnoise/config/case_io.hpp"
 #include "railnoise/output/results.hpp"
 #include "railnoise/signal/levels.hpp"
 #include "railnoise/signal/weighting.hpp"
@@ -116,33 +115,6 @@ std::string sound_comparison_csv(const acoustics::SoundResult& with, const acous
       }
   }
   return out;
-}
-
-void write_frequency_results(const std::string& dir, const dynamics::PreparedRun& pr,
-                             const frequency::FrequencyDomainVibration& f, const acoustics::SoundResult& s) {
-  using nlohmann::json;
-  auto lv = [](const std::vector<double>& ms, double ref) {
-    std::vector<double> out;
-    for (double m : ms) out.push_back(signal::level_db(m, ref));
-    return out;
-  };
-  std::vector<std::string> labels;
-  for (const auto& b : f.bands.bands) labels.push_back(b.label);
-  json j;
-  j["railnoise_version"] = RAILNOISE_VERSION;
-  j["case"] = pr.resolved.name;
-  j["run"] = {{"domain", "frequency"}, {"speed_m_per_s", f.speed_m_per_s}, {"duration_s", f.duration_s}};
-  j["frequency"] = {{"bands_Hz", labels},
-                    {"contact_force_dB_re_1N", lv(f.contact_force_ms, 1.0)},
-                    {"rail_velocity_at_contact_dB_re_1e-9m_per_s", lv(f.rail_contact_ms, 1e-9)},
-                    {"roughness_dB_re_1um", lv(f.roughness_ms, 1e-6)},
-                    {"decay_rate_dB_per_m", f.decay_rate_dB_per_m},
-                    {"decay_rate_en15461_dB_per_m", f.decay_rate_en15461_dB_per_m}};
-  j["sound"] = sound_json(s);
-  j["warnings"] = pr.warnings;
-  write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(pr.resolved));
-  write_sound_results(dir, s);
-  write_file_atomic(dir + "/summary.json", j.dump(2) + "\n");
 }
 
 void write_sound_results(const std::string& dir, const acoustics::SoundResult& s) {

@@ -20,9 +20,4 @@ nlohmann::json sound_json(const acoustics::SoundResult& s);
 std::string sound_comparison_csv(const acoustics::SoundResult& with, const acoustics::SoundResult& without);
 void write_sound_results(const std::string& dir, const acoustics::SoundResult& s);
 
-// Results of the frequency-domain model: case.resolved.toml, summary.json (bands, contact force,
-// rail velocity at the contact, decay rates, sound) and the sound files.
-void write_frequency_results(const std::string& dir, const dynamics::PreparedRun& pr,
-                             const frequency::FrequencyDomainVibration& f, const acoustics::SoundResult& s);
-
 }  // namespace railnoise::output

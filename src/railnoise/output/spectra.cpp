@@ -288,24 +288,24 @@ std::vector<BandSignal> run_band_signals(const dynamics::InteractionResult& r) {
   return s;
 }
 
-BandTable run_band_table(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r) {
+BandTable run_band_table(const dynamics::InteractionResult& r, double max_frequency_Hz) {
   BandTableOptions o;
-  o.f_hi = pr.resolved.run.max_frequency_Hz;
+  o.f_hi = max_frequency_Hz;
   o.f_hi_source = "run.max_frequency";
   o.time_span = "the whole run";
-  const double fs = 1.0 / (r.dt_s * static_cast<double>(std::max(1, pr.settings.record_every)));
+  const double fs = 1.0 / (r.dt_s * static_cast<double>(std::max(1, r.record_every)));
   return compute_band_table(run_band_signals(r), fs, o);
 }
 
-std::string spectra_csv(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r) {
-  return band_table_csv(run_band_table(pr, r),
+std::string spectra_csv(const dynamics::InteractionResult& r, double max_frequency_Hz, const std::string& case_name) {
+  return band_table_csv(run_band_table(r, max_frequency_Hz),
                         fmt::format("railnoise spectra of case {}: contact force, wheel and rail at each contact, "
                                     "probes (signal names as in time_history.csv)",
-                                    pr.resolved.name));
+                                    case_name));
 }
 
-nlohmann::json spectra_json(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r) {
-  return band_table_json(run_band_table(pr, r));
+nlohmann::json spectra_json(const dynamics::InteractionResult& r, double max_frequency_Hz) {
+  return band_table_json(run_band_table(r, max_frequency_Hz));
 }
 
 }  // namespace railnoise::output

@@ -21,7 +21,6 @@
 #include <nlohmann/json.hpp>
 
 #include "railnoise/dynamics/interaction.hpp"
-#include "railnoise/dynamics/setup.hpp"
 #include "railnoise/signal/bands.hpp"
 #include "railnoise/signal/levels.hpp"
 #include "railnoise/signal/weighting.hpp"
@@ -117,8 +116,8 @@ std::string method_description(const BandTable& t);
 // contact, velocity and acceleration at every probe (names as in time_history.csv).
 std::vector<BandSignal> run_band_signals(const dynamics::InteractionResult& r);
 // Third-octave table of a run: fs = 1/(dt·record_every), whole run, valid up to run.max_frequency.
-BandTable run_band_table(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
-std::string spectra_csv(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
-nlohmann::json spectra_json(const dynamics::PreparedRun& pr, const dynamics::InteractionResult& r);
+BandTable run_band_table(const dynamics::InteractionResult& r, double max_frequency_Hz);
+std::string spectra_csv(const dynamics::InteractionResult& r, double max_frequency_Hz, const std::string& case_name);
+nlohmann::json spectra_json(const dynamics::InteractionResult& r, double max_frequency_Hz);
 
 }  // namespace railnoise::output

@@ -7,11 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "railnoise/core/error.hpp"
-#include "railnoise/dynamics/setup.hpp"
-#include "railnoise/frequency/case_model.hpp"
-#include "railnoise/output/sound_output.hpp"
-#include <optional>
-#include "railnoise/output/results.hpp"
 #include "railnoise/signal/weighting.hpp"
 
 namespace railnoise::study {
@@ -44,37 +39,9 @@ LinearFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   return f;
 }
 
-SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, bool quiet) {
-  if (!c.sound.enabled) {
-    const auto loc = c.locate("run.speeds");
-    throw InputError(Diagnostic{loc.file, loc.line, loc.column, "run.speeds", loc.text,
-                                "a speed study reports sound levels: set sound.enabled = true"});
-  }
-  SpeedStudy st;
-  std::optional<frequency::CaseSpectra> spectra;  // frequency domain: speed independent, once
-  for (double v : c.run.speeds_m_per_s) {
-    config::Case ci = c;
-    ci.run.speed_m_per_s = v;
-    ci.run.speeds_m_per_s.clear();
-    const auto pr = dynamics::prepare_run(ci);
-    if (!quiet) fmt::print(stderr, "railnoise: speed study: {:.1f} km/h\n", v * 3.6);
-    SpeedPoint p;
-    p.speed_m_per_s = v;
-    p.directory = fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
-    if (ci.run.domain == "frequency") {
-      if (!spectra) spectra = frequency::case_spectra(pr);
-      const auto fdv = frequency::case_vibration(pr, *spectra);
-      p.sound = acoustics::compute_sound(pr, acoustics::vibration_field(fdv));
-      output::write_frequency_results(p.directory, pr, fdv, p.sound);
-    } else {
-      const auto r = dynamics::simulate(pr.model, pr.settings);
-      p.sound = acoustics::compute_sound(pr, r);
-      p.peak_force_N = r.wheels.empty() ? 0.0 : r.wheels[0].peak_force_N;
-      output::write_run_results(p.directory, pr, r, &p.sound);
-    }
-    st.points.push_back(std::move(p));
-  }
-  if (st.points.empty()) return st;
+void fit_series(SpeedStudy& st) {
+  st.series.clear();
+  if (st.points.empty()) return;
   const auto& first = st.points.front().sound.receivers;
   for (std::size_t k = 0; k < first.size(); ++k) {
     SpeedStudy::Series s;
@@ -92,23 +59,22 @@ SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, bool q
     }
     st.series.push_back(std::move(s));
   }
-  output::write_file_atomic(dir + "/speed_study.csv", speed_study_csv(st));
+}
+
+std::string speed_study_json(const SpeedStudy& st) {
+  std::vector<double> speeds;
+  for (const auto& p : st.points) speeds.push_back(p.speed_m_per_s * 3.6);
   nlohmann::json j = nlohmann::json::array();
   for (const auto& s : st.series)
     j.push_back({{"receiver", s.receiver},
                  {"model", s.model},
-                 {"speeds_km_per_h", [&] {
-                    std::vector<double> v;
-                    for (const auto& p : st.points) v.push_back(p.speed_m_per_s * 3.6);
-                    return v;
-                  }()},
+                 {"speeds_km_per_h", speeds},
                  {"LAeq_dB", s.LAeq_dB},
                  {"fit_linear", {{"a_dB", s.linear_kmh.intercept}, {"b_dB_per_km_per_h", s.linear_kmh.slope},
                                  {"rms_residual_dB", s.linear_kmh.rms_residual}}},
                  {"fit_log10", {{"a_dB", s.log10.intercept}, {"k_dB_per_decade", s.log10.slope},
                                 {"rms_residual_dB", s.log10.rms_residual}}}});
-  output::write_file_atomic(dir + "/speed_study.json", j.dump(2) + "\n");
-  return st;
+  return j.dump(2) + "\n";
 }
 
 std::string speed_study_csv(const SpeedStudy& s) {

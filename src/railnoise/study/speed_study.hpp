@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Speed study (seed 002): the same case at several speeds, the A-weighted level at each receiver,
+// Speed study (seed 002): the levels of the same case at several speeds, the A-weighted level at each receiver,
 // and least-squares fits L = a + b V (V in km/h, as seed 002 reports) and L = a + k lg V.
 #pragma once
 
@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "railnoise/acoustics/sound_model.hpp"
-#include "railnoise/config/case.hpp"
 
 namespace railnoise::study {
 
@@ -38,10 +37,11 @@ struct SpeedStudy {
   std::vector<Series> series;
 };
 
-// Runs the case at each speed of run.speeds (sound must be enabled), writing each run's results
-// into <dir>/speed_<V>kmh/, then speed_study.csv and speed_study.json into dir.
-SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, bool quiet);
+// The series per receiver and model from the points (in the order of SoundResult::receivers), with
+// the fits when there are at least two speeds. pipeline::run_speed_study runs the points.
+void fit_series(SpeedStudy& s);
 
 std::string speed_study_csv(const SpeedStudy& s);
+std::string speed_study_json(const SpeedStudy& s);
 
 }  // namespace railnoise::study

@@ -29,17 +29,14 @@ RailSection builtin_rail_section(const std::string& name) {
   return s;
 }
 
-RailSection resolve_rail_section(const config::Case& c) {
-  const auto& o = c.track.rail;
+RailSection resolve_rail_section(const RailOptions& o) {
   RailSection s;
   std::vector<Diagnostic> missing;
   auto take = [&](const std::optional<double>& v, double& target, const char* key) {
     if (v) target = *v;
-    else if (o.section == "custom") {
-      auto loc = c.locate("track.rail.section");
-      missing.push_back(Diagnostic{loc.file, loc.line, loc.column, fmt::format("track.rail.{}", key), "",
+    else if (o.section == "custom")
+      missing.push_back(Diagnostic{"", 0, 0, fmt::format("track.rail.{}", key), "",
                                    "required for section = \"custom\" (there is no built-in value)"});
-    }
   };
   if (o.section != "custom") s = builtin_rail_section(o.section);
   else s.name = "custom";
@@ -57,7 +54,7 @@ RailSection resolve_rail_section(const config::Case& c) {
   return s;
 }
 
-void record_rail_section(const RailSection& s, config::RailOptions& o) {
+void record_rail_section(const RailSection& s, RailOptions& o) {
   o.youngs_modulus_Pa = s.youngs_modulus_Pa;
   o.poisson_ratio = s.poisson_ratio;
   o.density_kg_per_m3 = s.density_kg_per_m3;
@@ -68,6 +65,28 @@ void record_rail_section(const RailSection& s, config::RailOptions& o) {
   if (s.head_width_m > 0) o.head_width_m = s.head_width_m;
   if (s.foot_width_m > 0) o.foot_width_m = s.foot_width_m;
   if (s.height_m > 0) o.height_m = s.height_m;
+}
+
+analytic::BeamProperties analytic_beam(const RailSection& s) {
+  analytic::BeamProperties b;
+  b.youngs_modulus_Pa = s.youngs_modulus_Pa;
+  b.shear_modulus_Pa = s.shear_modulus_Pa();
+  b.density_kg_per_m3 = s.density_kg_per_m3;
+  b.area_m2 = s.area_m2;
+  b.second_moment_m4 = s.second_moment_m4;
+  b.shear_coefficient = s.shear_coefficient;
+  b.loss_factor = 0.0;
+  return b;
+}
+
+analytic::SupportProperties analytic_support(const SupportOptions& s) {
+  analytic::SupportProperties p;
+  p.pad_stiffness_N_per_m = s.pad_stiffness_N_per_m;
+  p.pad_damping_N_s_per_m = s.pad_damping_N_s_per_m;
+  p.sleeper_mass_kg = s.sleeper_mass_kg;
+  p.ballast_stiffness_N_per_m = s.ballast_stiffness_N_per_m;
+  p.ballast_damping_N_s_per_m = s.ballast_damping_N_s_per_m;
+  return p;
 }
 
 }  // namespace railnoise::track

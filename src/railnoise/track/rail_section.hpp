@@ -4,7 +4,8 @@
 
 #include <string>
 
-#include "railnoise/config/case.hpp"
+#include "railnoise/track/analytic.hpp"
+#include "railnoise/track/options.hpp"
 
 namespace railnoise::track {
 
@@ -33,11 +34,15 @@ struct RailSection {
 // nominal dimensions (54E1: 70/140/159 mm; 60E1: 72/150/172 mm).
 RailSection builtin_rail_section(const std::string& name);
 
-// The section a case asks for: a built-in one with any property the user set overriding it, or
-// a custom one (every property required; InputError naming the missing keys otherwise).
-RailSection resolve_rail_section(const config::Case& c);
+// The section the options ask for: a built-in one with any property the user set overriding it, or
+// a custom one (every property required; InputError naming the missing keys track.rail.* otherwise).
+RailSection resolve_rail_section(const RailOptions& o);
 
 // Writes the values actually used back into the options (for case.resolved.toml).
-void record_rail_section(const RailSection& s, config::RailOptions& o);
+void record_rail_section(const RailSection& s, RailOptions& o);
+
+// The analytic models' beam (undamped) and mean support for a section and support options.
+analytic::BeamProperties analytic_beam(const RailSection& s);
+analytic::SupportProperties analytic_support(const SupportOptions& s);
 
 }  // namespace railnoise::track

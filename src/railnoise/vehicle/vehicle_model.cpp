@@ -24,7 +24,7 @@ void connect(Eigen::MatrixXd& A, const BodyPoint& p, const BodyPoint& q, double 
 
 }  // namespace
 
-VehicleModel build_vehicle(const config::VehicleOptions& o, double g) {
+VehicleModel build_vehicle(const VehicleOptions& o, double g) {
   VehicleModel v;
   v.wheel_radius_m = o.wheel_radius_m;
   if (o.model == "wheel") {

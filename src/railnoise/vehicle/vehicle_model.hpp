@@ -8,7 +8,7 @@
 
 #include <Eigen/Dense>
 
-#include "railnoise/config/case.hpp"
+#include "railnoise/vehicle/options.hpp"
 
 namespace railnoise::vehicle {
 
@@ -26,6 +26,6 @@ struct VehicleModel {
 
 // model = wheel: [sprung mass, wheel]; model = car: half a car on one rail:
 // [car body bounce, car body pitch, bogie 1 bounce, pitch, bogie 2 bounce, pitch, wheels 1..4].
-VehicleModel build_vehicle(const config::VehicleOptions& o, double gravity_m_per_s2 = 9.81);
+VehicleModel build_vehicle(const VehicleOptions& o, double gravity_m_per_s2 = 9.81);
 
 }  // namespace railnoise::vehicle

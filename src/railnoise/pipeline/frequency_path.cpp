@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "railnoise/frequency/case_model.hpp"
+#include "railnoise/pipeline/frequency_path.hpp"
 
 #include <fmt/format.h>
 
@@ -11,15 +11,18 @@
 #include "railnoise/roughness/bands.hpp"
 #include "railnoise/roughness/contact_filter.hpp"
 #include "railnoise/roughness/spectrum.hpp"
+#include "railnoise/track/rail_section.hpp"
 
-namespace railnoise::frequency {
+namespace railnoise::pipeline {
+
+using namespace railnoise::frequency;
 
 namespace {
 
-RailModel rail_model(const dynamics::PreparedRun& pr) {
+RailModel rail_model(const Model& pr) {
   const auto& c = pr.resolved;
-  const auto beam = dynamics::analytic_beam(pr.rail);
-  const auto sup = dynamics::analytic_support(c.track.support);
+  const auto beam = track::analytic_beam(pr.rail);
+  const auto sup = track::analytic_support(c.track.support);
   if (c.track.type == "slab") {
     // The slab model takes loss factors: the viscous pad and layer dampers are converted at 500 Hz
     // (eta = omega c / k), a documented approximation.
@@ -46,7 +49,7 @@ RailModel rail_model(const dynamics::PreparedRun& pr) {
 
 }  // namespace
 
-CaseSpectra case_spectra(const dynamics::PreparedRun& pr) {
+CaseSpectra case_spectra(const Model& pr) {
   const auto& c = pr.resolved;
   CaseSpectra cs;
   cs.bands = signal::make_band_set(signal::BandKind::third_octave, 50.0, c.run.max_frequency_Hz);
@@ -58,10 +61,10 @@ CaseSpectra case_spectra(const dynamics::PreparedRun& pr) {
   return cs;
 }
 
-FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const CaseSpectra& s) {
+FrequencyDomainVibration case_vibration(const Model& pr, const CaseSpectra& s) {
   const auto& c = pr.resolved;
   const double V = c.run.speed_m_per_s;
-  const auto spec = dynamics::case_roughness_spectrum(c);
+  const auto spec = case_roughness_spectrum(c);
   if (!spec) {
     const auto loc = c.locate("track.roughness");
     throw InputError(Diagnostic{loc.file, loc.line, loc.column, "track.roughness", "\"none\"",
@@ -69,7 +72,7 @@ FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const C
                                 "track.roughness and/or vehicle.wheel_roughness"});
   }
   std::vector<double> r2 = roughness_ms_from_psd([&](double W) { return spec->psd(W); }, V, s.bands);
-  if (const auto filter = dynamics::case_contact_filter(pr)) {
+  if (const auto filter = case_contact_filter(pr)) {
     // Band average of |H|^2 over the wavenumbers k = 2 pi f / V of each band (5 points; the DPRS
     // filter at the band's rms amplitude, its describing-function approximation).
     for (std::size_t b = 0; b < s.bands.size(); ++b) {
@@ -85,7 +88,7 @@ FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const C
     }
   }
   FieldLayout L;
-  L.rail_x_m = pr.model.field_rail_x_m;
+  L.rail_x_m = pr.interaction.field_rail_x_m;
   for (const auto& sp : pr.track->layout().supports) L.sleeper_x_m.push_back(sp.x_m);
   L.wheel_x_m.clear();
   for (double off : pr.vehicle.wheel_offset_m) L.wheel_x_m.push_back(c.run.start_position_m - off);
@@ -94,4 +97,4 @@ FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const C
   return frequency_domain_vibration(s.spectra, r2, L);
 }
 
-}  // namespace railnoise::frequency
+}  // namespace railnoise::pipeline

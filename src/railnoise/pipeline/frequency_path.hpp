@@ -5,20 +5,20 @@
 // the same points as the time-domain run.
 #pragma once
 
-#include "railnoise/dynamics/setup.hpp"
 #include "railnoise/frequency/rolling.hpp"
+#include "railnoise/pipeline/model.hpp"
 
-namespace railnoise::frequency {
+namespace railnoise::pipeline {
 
 struct CaseSpectra {
-  InteractionSpectra spectra;   // speed independent (reuse over a speed study)
+  frequency::InteractionSpectra spectra;   // speed independent (reuse over a speed study)
   signal::BandSet bands;
 };
 
 // Receptances of the case (bands: third octaves from 50 Hz to run.max_frequency).
-CaseSpectra case_spectra(const dynamics::PreparedRun& pr);
+CaseSpectra case_spectra(const Model& m);
 
 // Vibration at the case's speed over its travel time, with the case's roughness.
-FrequencyDomainVibration case_vibration(const dynamics::PreparedRun& pr, const CaseSpectra& s);
+frequency::FrequencyDomainVibration case_vibration(const Model& m, const CaseSpectra& s);
 
-}  // namespace railnoise::frequency
+}  // namespace railnoise::pipeline

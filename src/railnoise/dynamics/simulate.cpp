@@ -1,0 +1,452 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The time loop of the coupled wheel-track solver. Each step reads as its physics:
+//   predict (everything but the new contact forces) -> contact (Hertz forces at the new contact
+//   points) -> correct (add their response) -> record.
+// Newmark solves the contact inside the step with the compliances of step n+1 (no lag); the
+// central difference scheme evaluates it explicitly at the new displacements.
+#include <fmt/format.h>
+
+#include <Eigen/Dense>
+#include <chrono>
+#include <cmath>
+
+#include "railnoise/core/band_matrix.hpp"
+#include "railnoise/core/error.hpp"
+#include "railnoise/dynamics/interaction.hpp"
+#include "railnoise/dynamics/newmark.hpp"
+#include "railnoise/dynamics/rail_point.hpp"
+
+namespace railnoise::dynamics {
+
+using Eigen::VectorXd;
+
+namespace {
+
+// The coupled state: track u, v, a; vehicle z, zv, za; contact force and rail point per wheel.
+struct State {
+  VectorXd u, v, a, z, zv, za, F;
+  std::vector<double> delta_prev;       // last penetration per wheel (Newton start)
+  std::vector<track::RailPoint> pts;    // rail point under each wheel
+  // Track velocity = *v_base + v_c * a (Newmark: v itself; central difference: the half-step
+  // velocity plus dt/2 times the acceleration, evaluated only where it is recorded).
+  const VectorXd* v_base = nullptr;
+  double v_c = 0.0;
+};
+
+// Wheel histories, probes and vibration field at the recorded instants, and the force statistics.
+class Recorder {
+ public:
+  Recorder(const InteractionModel& m, const SolverSettings& s, InteractionResult& r) : m_(m), s_(s), r_(r) {
+    const auto& V = *m.vehicle;
+    const std::size_t rows = s.steps / s.record_every + 1;
+    r.t_s.reserve(rows);
+    r.wheels.resize(V.wheel_dofs.size());
+    for (std::size_t w = 0; w < r.wheels.size(); ++w) {
+      auto& h = r.wheels[w];
+      h.name = V.wheel_names[w];
+      for (auto* vec : {&h.x_wheel_m, &h.x_contact_m, &h.drop_m, &h.force_N, &h.wheel.u, &h.wheel.v,
+                        &h.wheel.a, &h.rail.u, &h.rail.v, &h.rail.a})
+        vec->reserve(rows);
+      h.min_force_N = 1e300;
+      h.peak_force_N = -1e300;
+    }
+    init_probes();
+    init_field(rows);
+  }
+
+  void record(std::size_t n, double t, const State& x) {
+    if (n % s_.record_every != 0) return;
+    r_.t_s.push_back(t);
+    record_wheels(n, t, x);
+    record_field(x);
+    record_probes(x);
+  }
+
+  void statistics(std::size_t n, double t, const State& x) {
+    for (std::size_t w = 0; w < r_.wheels.size(); ++w) {
+      auto& h = r_.wheels[w];
+      const double F = x.F(static_cast<int>(w));
+      if (F > h.peak_force_N) {
+        h.peak_force_N = F;
+        h.t_at_peak_s = t;
+        h.x_at_peak_m = m_.trajectories[w].contact_x_m[n];
+      }
+      h.min_force_N = std::min(h.min_force_N, F);
+      if (F <= 0.0 && n > 0) h.contact_loss_s += s_.dt_s;
+    }
+  }
+
+  // The field histories: sampling and the wheel velocities (recorded with the wheels).
+  void finish() {
+    auto& f = r_.field;
+    f.sampling_rate_Hz = 1.0 / (s_.dt_s * s_.record_every);
+    f.t_s = r_.t_s;
+    for (const auto& w : r_.wheels) f.wheel_v.push_back(w.wheel.v);
+  }
+
+ private:
+  void init_probes() {
+    for (const auto& p : m_.probes) {
+      r_.probe_names.push_back(p.name);
+      if (p.kind == Probe::Kind::Rail) probe_points_.push_back(m_.track->rail_point(p.x_m));
+      else if (p.kind == Probe::Kind::Fishplate) probe_points_.push_back(m_.track->fishplate_point(p.x_m));
+      else probe_points_.emplace_back();
+    }
+    r_.probes.resize(m_.probes.size());
+  }
+
+  void init_field(std::size_t rows) {
+    const auto& T = *m_.track;
+    auto& f = r_.field;
+    for (double x : m_.field_rail_x_m) field_points_.push_back(T.rail_point(x));
+    f.rail_x_m = m_.field_rail_x_m;
+    f.rail_v.resize(field_points_.size());
+    if (m_.field_sleepers) {
+      for (const auto& sp : T.layout().supports) f.sleeper_x_m.push_back(sp.x_m);
+      f.sleeper_v.resize(T.layout().supports.size());
+    }
+    for (auto& h : f.rail_v) h.reserve(rows);
+    for (auto& h : f.sleeper_v) h.reserve(rows);
+  }
+
+  void record_wheels(std::size_t n, double t, const State& x) {
+    const auto& V = *m_.vehicle;
+    for (std::size_t w = 0; w < r_.wheels.size(); ++w) {
+      auto& h = r_.wheels[w];
+      const auto& p = x.pts[w];
+      const double F = x.F(static_cast<int>(w));
+      h.x_wheel_m.push_back(s_.lead_start_x_m - V.wheel_offset_m[w] + s_.speed_m_per_s * t);
+      h.x_contact_m.push_back(m_.trajectories[w].contact_x_m[n]);
+      h.drop_m.push_back(m_.trajectories[w].drop_m[n]);
+      h.force_N.push_back(F);
+      const int wd = V.wheel_dofs[w];
+      h.wheel.u.push_back(x.z(wd));
+      h.wheel.v.push_back(x.zv(wd));
+      h.wheel.a.push_back(x.za(wd));
+      h.rail.u.push_back(dot4(p, x.u.data()) + p.local_compliance * F);
+      h.rail.v.push_back(dot4(p, x.v_base->data()) + x.v_c * dot4(p, x.a.data()));
+      h.rail.a.push_back(dot4(p, x.a.data()));
+    }
+  }
+
+  void record_field(const State& x) {
+    auto& f = r_.field;
+    for (std::size_t k = 0; k < field_points_.size(); ++k)
+      f.rail_v[k].push_back(dot4(field_points_[k], x.v_base->data()) + x.v_c * dot4(field_points_[k], x.a.data()));
+    for (std::size_t k = 0; k < f.sleeper_v.size(); ++k) {
+      const int d = m_.track->sleeper_dof(static_cast<int>(k));
+      f.sleeper_v[k].push_back((*x.v_base)(d) + x.v_c * x.a(d));
+    }
+  }
+
+  double probe_value(std::size_t k, const double* track_x, const double* veh_x) const {
+    const auto& p = m_.probes[k];
+    switch (p.kind) {
+      case Probe::Kind::Rail:
+      case Probe::Kind::Fishplate: return dot4(probe_points_[k], track_x);
+      case Probe::Kind::Sleeper: return track_x[m_.track->sleeper_dof(p.support)];
+      case Probe::Kind::Wheel: return veh_x[p.vehicle_dof];
+    }
+    return 0;
+  }
+
+  void record_probes(const State& x) {
+    for (std::size_t k = 0; k < m_.probes.size(); ++k) {
+      const bool wheel = m_.probes[k].kind == Probe::Kind::Wheel;
+      r_.probes[k].u.push_back(probe_value(k, x.u.data(), x.z.data()));
+      r_.probes[k].v.push_back(probe_value(k, x.v_base->data(), x.zv.data()) +
+                               (wheel ? 0.0 : x.v_c * probe_value(k, x.a.data(), x.za.data())));
+      r_.probes[k].a.push_back(probe_value(k, x.a.data(), x.za.data()));
+    }
+  }
+
+  const InteractionModel& m_;
+  const SolverSettings& s_;
+  InteractionResult& r_;
+  std::vector<track::RailPoint> probe_points_, field_points_;
+};
+
+// Average acceleration Newmark (beta = 1/4, gamma = 1/2): unconditionally stable, no numerical
+// damping; the contact forces of step n+1 are solved with the compliances of step n+1.
+class NewmarkStepper {
+ public:
+  NewmarkStepper(const InteractionModel& m, double dt, const VectorXd& gravity_load, State& x)
+      : m_(m), T_(*m.track), V_(*m.vehicle), x_(x), dt_(dt), a0_(4.0 / (dt * dt)), a1_(2.0 / dt), a2_(4.0 / dt),
+        track_(T_.stiffness(), T_.mass(), T_.damping(), gravity_load, dt),
+        Gv_((V_.K + a0_ * V_.M + a1_ * V_.C).inverse()), VM_(V_.M), VC_(V_.C) {
+    const int nt = T_.dof_count(), nv = V_.dof_count(), nw = static_cast<int>(V_.wheel_dofs.size());
+    track_.set_state(x.u, x.v, x.a);
+    H_.assign(nw, Eigen::MatrixXd::Zero(nt, 4));
+    H_element_.assign(nw, -1);
+    hN_.assign(nw, VectorXd::Zero(nt));
+    A_.resize(nw, nw);
+    dstar_.resize(nw);
+    col_.resize(nt);
+    rhs_.resize(nt);
+    rv_.resize(nv);
+    z_old_.resize(nv);
+    zr_.resize(nv);
+    x.v_base = &x.v;
+    x.v_c = 0.0;
+  }
+
+  void step(std::size_t n) {
+    predict();
+    contact(n + 1);
+    correct();
+  }
+
+ private:
+  // Response to everything but the contact forces of step n+1: u* (track) and z* (vehicle).
+  void predict() {
+    rhs_ = track_.predict();
+    zr_.noalias() = a0_ * x_.z + a2_ * x_.zv + x_.za;
+    rv_.noalias() = VM_ * zr_;
+    zr_.noalias() = a1_ * x_.z + x_.zv;
+    rv_.noalias() += VC_ * zr_;
+    rv_ += V_.gravity;
+    z_old_ = x_.z;
+    x_.z.noalias() = Gv_ * rv_;
+  }
+
+  // Compliances at the new contact points: columns of Keff^{-1} for the 4 DOFs of the element
+  // under each wheel (refreshed when the wheel enters another element), and the free gaps.
+  void compliances(std::size_t n1) {
+    for (std::size_t w = 0; w < H_.size(); ++w) {
+      auto& p = x_.pts[w];
+      p = T_.rail_point(m_.trajectories[w].contact_x_m[n1]);
+      if (p.element != H_element_[w]) {
+        for (int q = 0; q < 4; ++q) {
+          col_.setZero();
+          col_(p.dofs[q]) = 1.0;
+          track_.solve_in_place(col_);
+          H_[w].col(q) = col_;
+        }
+        H_element_[w] = p.element;
+      }
+      hN_[w].noalias() = H_[w] * p.shape;
+      dstar_(w) = x_.z(V_.wheel_dofs[w]) - dot4(p, rhs_.data()) - m_.trajectories[w].drop_m[n1];
+    }
+    const int nw = static_cast<int>(H_.size());
+    for (int i = 0; i < nw; ++i)
+      for (int j = 0; j < nw; ++j)
+        A_(i, j) = dot4(x_.pts[i], hN_[j].data()) + Gv_(V_.wheel_dofs[i], V_.wheel_dofs[j]) +
+                   (i == j ? x_.pts[i].local_compliance : 0.0);
+  }
+
+  // Hertz forces: nonlinear Gauss-Seidel over the wheels (exact scalar solves; cross terms small).
+  void contact(std::size_t n1) {
+    compliances(n1);
+    const int nw = static_cast<int>(H_.size());
+    const double C_H = m_.hertz_constant;
+    auto& F = x_.F;
+    for (int sweep = 0; sweep < 200; ++sweep) {
+      double change = 0.0;
+      for (int i = 0; i < nw; ++i) {
+        double d0 = dstar_(i);
+        for (int j = 0; j < nw; ++j)
+          if (j != i) d0 -= A_(i, j) * F(j);
+        const double Fi = solve_hertz_scalar(C_H, d0, A_(i, i), x_.delta_prev[i]);
+        change = std::max(change, std::abs(Fi - F(i)));
+        F(i) = Fi;
+        x_.delta_prev[i] = Fi > 0 ? std::cbrt((Fi / C_H) * (Fi / C_H)) : 0.0;
+      }
+      if (nw == 1 || change <= 1e-9 * (1.0 + F.cwiseAbs().maxCoeff())) break;
+      if (sweep == 199)
+        throw NumericalError(fmt::format("contact forces did not converge at t = {:.6f} s", n1 * dt_));
+    }
+  }
+
+  // Adds the response to the contact forces, then the Newmark updates of v and a.
+  void correct() {
+    for (std::size_t w = 0; w < H_.size(); ++w) {
+      rhs_.noalias() += x_.F(static_cast<int>(w)) * hN_[w];
+      x_.z.noalias() -= x_.F(static_cast<int>(w)) * Gv_.col(V_.wheel_dofs[w]);
+    }
+    track_.correct(rhs_);
+    x_.u = track_.u();
+    x_.v = track_.v();
+    x_.a = track_.a();
+    zr_.noalias() = a0_ * (x_.z - z_old_) - a2_ * x_.zv - x_.za;
+    x_.zv.noalias() += 0.5 * dt_ * (x_.za + zr_);
+    x_.za = zr_;
+  }
+
+  const InteractionModel& m_;
+  const track::FeTrack& T_;
+  const vehicle::VehicleModel& V_;
+  State& x_;
+  double dt_, a0_, a1_, a2_;
+  NewmarkIntegrator track_;
+  const Eigen::MatrixXd Gv_, VM_, VC_;
+  std::vector<Eigen::MatrixXd> H_;
+  std::vector<int> H_element_;
+  std::vector<VectorXd> hN_;
+  Eigen::MatrixXd A_;
+  VectorXd dstar_, col_, rhs_, rv_, z_old_, zr_;
+};
+
+// Central difference with half-step velocities and lumped (diagonal) mass; damping forces use the
+// velocity half a step behind (explicit). The contact is evaluated at the new displacements.
+class CentralDifferenceStepper {
+ public:
+  CentralDifferenceStepper(const InteractionModel& m, double dt, const VectorXd& gravity_load, State& x)
+      : m_(m), T_(*m.track), V_(*m.vehicle), x_(x), dt_(dt), fg_(gravity_load), Ks_(T_.stiffness()),
+        Cs_(T_.damping()) {
+    RAILNOISE_ASSERT(T_.mass().is_diagonal(), "central difference needs the lumped mass matrix");
+    const int nt = T_.dof_count(), nv = V_.dof_count();
+    minv_ = Eigen::Map<const VectorXd>(T_.mass().diagonal().data(), nt).cwiseInverse();
+    mvinv_ = V_.M.diagonal().cwiseInverse();
+    vh_ = VectorXd::Zero(nt);
+    zvh_ = VectorXd::Zero(nv);
+    force_.resize(nt);
+    fv_.resize(nv);
+    contact_and_accelerations(0);
+    x.v_base = &vh_;
+    x.v_c = 0.5 * dt;
+  }
+
+  void step(std::size_t n) {
+    predict();
+    contact_and_accelerations(n + 1);
+    x_.zv = zvh_ + 0.5 * dt_ * x_.za;
+    if (!std::isfinite(x_.u(0)) || !std::isfinite(x_.z(0)))
+      throw NumericalError(fmt::format("central difference diverged at t = {:.6f} s: the time "
+                                       "step is above the stable limit", (n + 1) * dt_));
+  }
+
+ private:
+  // v_{n+1/2} = v_{n-1/2} + dt a_n, u_{n+1} = u_n + dt v_{n+1/2}, in one pass; the same for the vehicle.
+  void predict() {
+    double* __restrict pv = vh_.data();
+    double* __restrict pu = x_.u.data();
+    const double* __restrict pa = x_.a.data();
+    const int nt = static_cast<int>(vh_.size());
+    for (int i = 0; i < nt; ++i) {
+      pv[i] += dt_ * pa[i];
+      pu[i] += dt_ * pv[i];
+    }
+    zvh_ += dt_ * x_.za;
+    x_.z += dt_ * zvh_;
+  }
+
+  // Hertz forces at step n from the new displacements, then the accelerations.
+  void contact_and_accelerations(std::size_t n) {
+    const double C_H = m_.hertz_constant;
+    auto& F = x_.F;
+    const int nw = static_cast<int>(V_.wheel_dofs.size());
+    for (int w = 0; w < nw; ++w) {
+      auto& p = x_.pts[w];
+      p = T_.rail_point(m_.trajectories[w].contact_x_m[n]);
+      const double d0 = x_.z(V_.wheel_dofs[w]) - dot4(p, x_.u.data()) - m_.trajectories[w].drop_m[n];
+      F(w) = solve_hertz_scalar(C_H, d0, p.local_compliance, x_.delta_prev[w]);
+      x_.delta_prev[w] = F(w) > 0 ? std::cbrt((F(w) / C_H) * (F(w) / C_H)) : 0.0;
+    }
+    force_ = fg_;
+    Ks_.apply(x_.u, force_, -1.0, 1.0);
+    Cs_.apply(vh_, force_, -1.0, 1.0);
+    fv_ = V_.gravity;
+    fv_.noalias() -= V_.K * x_.z;
+    fv_.noalias() -= V_.C * zvh_;
+    for (int w = 0; w < nw; ++w) {
+      const auto& p = x_.pts[w];
+      for (int q = 0; q < 4; ++q) force_(p.dofs[q]) += p.shape(q) * F(w);
+      fv_(V_.wheel_dofs[w]) -= F(w);
+    }
+    x_.a = minv_.cwiseProduct(force_);
+    x_.za = mvinv_.cwiseProduct(fv_);
+  }
+
+  const InteractionModel& m_;
+  const track::FeTrack& T_;
+  const vehicle::VehicleModel& V_;
+  State& x_;
+  double dt_;
+  const VectorXd& fg_;
+  const DiagonalBandOperator Ks_, Cs_;
+  VectorXd minv_, mvinv_, vh_, zvh_, force_, fv_;
+};
+
+// Static equilibrium at t = 0: the initial state, at rest.
+State initial_state(const InteractionModel& m, InteractionResult& res) {
+  const auto& T = *m.track;
+  const int nt = T.dof_count(), nv = m.vehicle->dof_count();
+  const int nw = static_cast<int>(m.vehicle->wheel_dofs.size());
+  std::vector<double> cx0(nw), e0(nw);
+  for (int w = 0; w < nw; ++w) {
+    cx0[w] = m.trajectories[w].contact_x_m[0];
+    e0[w] = m.trajectories[w].drop_m[0];
+  }
+  const StaticState st = static_equilibrium(m, cx0, e0);
+  res.static_track_displacement = st.u;
+  for (int w = 0; w < nw; ++w) res.wheels[w].static_force_N = st.force(w);
+  State x;
+  x.u = st.u;
+  x.v = VectorXd::Zero(nt);
+  x.a = VectorXd::Zero(nt);
+  x.z = st.z;
+  x.zv = VectorXd::Zero(nv);
+  x.za = VectorXd::Zero(nv);
+  x.F = st.force;
+  x.delta_prev.assign(nw, 0.0);
+  for (int w = 0; w < nw; ++w) x.pts.push_back(T.rail_point(cx0[w]));
+  x.v_base = &x.v;
+  return x;
+}
+
+template <class Stepper>
+void time_loop(Stepper& stepper, const SolverSettings& s, State& x, Recorder& rec,
+               const ProgressCallback& progress, std::chrono::steady_clock::time_point wall0) {
+  for (std::size_t n = 0; n < s.steps; ++n) {
+    stepper.step(n);
+    const double t1 = (n + 1) * s.dt_s;
+    rec.record(n + 1, t1, x);
+    rec.statistics(n + 1, t1, x);
+    if (progress && ((n + 1) % 2000 == 0 || n + 1 == s.steps)) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      progress(static_cast<double>(n + 1) / s.steps, (n + 1) * s.dt_s, wall);
+    }
+  }
+}
+
+}  // namespace
+
+InteractionResult simulate(const InteractionModel& m, const SolverSettings& s, const ProgressCallback& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto& T = *m.track;
+  RAILNOISE_ASSERT(m.trajectories.size() == m.vehicle->wheel_dofs.size(), "one trajectory per wheel");
+  for (const auto& tr : m.trajectories)
+    RAILNOISE_ASSERT(tr.drop_m.size() >= s.steps + 1, "trajectory shorter than the run");
+
+  InteractionResult res;
+  res.dt_s = s.dt_s;
+  res.steps = s.steps;
+  res.record_every = s.record_every;
+  Recorder rec(m, s, res);
+  State x = initial_state(m, res);
+  const VectorXd fg = Eigen::Map<const VectorXd>(T.gravity_load().data(), T.dof_count());
+  rec.record(0, 0.0, x);
+  rec.statistics(0, 0.0, x);
+  if (s.scheme == Scheme::Newmark) {
+    NewmarkStepper stepper(m, s.dt_s, fg, x);
+    time_loop(stepper, s, x, rec, progress, wall0);
+  } else {
+    CentralDifferenceStepper stepper(m, s.dt_s, fg, x);
+    time_loop(stepper, s, x, rec, progress, wall0);
+  }
+  rec.finish();
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+double track_input_power(const InteractionResult& r) {
+  double total = 0;
+  for (const auto& w : r.wheels) {
+    double s = 0;
+    for (std::size_t i = 0; i < w.force_N.size(); ++i) s += w.force_N[i] * w.rail.v[i];
+    total += s / static_cast<double>(std::max<std::size_t>(1, w.force_N.size()));
+  }
+  return total;
+}
+
+}  // namespace railnoise::dynamics

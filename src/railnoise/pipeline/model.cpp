@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "railnoise/pipeline/model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "railnoise/excitation/rolling_circle.hpp"
+#include "railnoise/pipeline/surfaces.hpp"
+#include "railnoise/track/rail_section.hpp"
+
+namespace railnoise::pipeline {
+
+using config::Case;
+using dynamics::Probe;
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+// The exact elliptic Hertz constant from the radii and materials (unless the case gives one).
+void build_contact(Model& m) {
+  Case& c = m.resolved;
+  contact::ContactRadii radii;
+  radii.wheel_rolling_radius_m = c.vehicle.wheel_radius_m;
+  radii.rail_crown_radius_m = c.contact.rail_crown_radius_m;
+  if (c.contact.wheel_transverse_radius_m) radii.wheel_transverse_radius_m = *c.contact.wheel_transverse_radius_m;
+  m.hertz = contact::hertz_constants(radii, {c.contact.wheel_youngs_modulus_Pa, c.contact.wheel_poisson_ratio},
+                                     {m.rail.youngs_modulus_Pa, m.rail.poisson_ratio});
+  if (!c.contact.hertz_constant) c.contact.hertz_constant = m.hertz.C_H;
+  m.interaction.hertz_constant = *c.contact.hertz_constant;
+}
+
+// Time step: 20 steps per period at max_frequency, and for central difference at most 0.9 times
+// the stable limit (the contact stiffness at 10 times the static load included).
+double choose_time_step(Model& m, bool explicit_scheme) {
+  Case& c = m.resolved;
+  const double fmax = c.run.max_frequency_Hz;
+  const double dt_accuracy = 1.0 / (20.0 * fmax);
+  double dt = c.run.time_step_s.value_or(dt_accuracy);
+  if (explicit_scheme) {
+    const auto& T = *m.track;
+    const double k_contact = contact::hertz_patch(m.hertz, 10.0 * m.static_wheel_load_N()).linear_stiffness_N_per_m;
+    m.stable_time_step_s = 2.0 / dynamics::highest_natural_frequency(T, k_contact);
+    if (c.run.time_step_s && *c.run.time_step_s > m.stable_time_step_s)
+      throw InputError(at_key(c, "run.time_step",
+                              fmt::format("is above the stable limit {:.4g} s of the central difference scheme "
+                                          "for this mesh (shortest element {:.4f} m, contact stiffness at 10 "
+                                          "times the static load included); use a time step <= {:.4g} s or "
+                                          "scheme = \"newmark\"",
+                                          m.stable_time_step_s, T.min_element_length(), m.stable_time_step_s)));
+    if (!c.run.time_step_s) dt = std::min(dt_accuracy, 0.9 * m.stable_time_step_s);
+  }
+  if (dt > 1.0 / (10.0 * fmax))
+    m.warnings.push_back(fmt::format("time step {:.3g} s gives {:.1f} steps per period at max_frequency "
+                                     "{:.0f} Hz (below 10): the period error there exceeds 3 %",
+                                     dt, 1.0 / (dt * fmax), fmax));
+  c.run.time_step_s = dt;
+  return dt;
+}
+
+// Solver settings and the trajectory of each wheel at every time step (time domain).
+void build_settings_and_trajectories(Model& m, bool explicit_scheme, double dt) {
+  const Case& c = m.resolved;
+  auto& S = m.settings;
+  S.scheme = explicit_scheme ? dynamics::Scheme::CentralDifference : dynamics::Scheme::Newmark;
+  S.dt_s = dt;
+  S.speed_m_per_s = c.run.speed_m_per_s;
+  S.lead_start_x_m = c.run.start_position_m;
+  S.steps = static_cast<std::size_t>(std::ceil(c.run.travel_distance_m / (c.run.speed_m_per_s * dt) - 1e-9));
+  S.record_every = c.output.sample_every;
+  if (m.frequency_domain()) return;
+  for (std::size_t w = 0; w < m.vehicle.wheel_dofs.size(); ++w) {
+    excitation::RollingCircle rc(m.rail_surface, m.wheel_surfaces[w], c.vehicle.flat_reference_x_m);
+    m.interaction.trajectories.push_back(excitation::sample_trajectory(
+        rc, c.run.start_position_m - m.vehicle.wheel_offset_m[w], c.run.speed_m_per_s * dt, S.steps + 1));
+  }
+}
+
+Probe probe_of(Model& m, std::size_t i, std::vector<Diagnostic>& problems) {
+  Case& c = m.resolved;
+  const auto& T = *m.track;
+  auto& po = c.output.probes[i];
+  Probe p;
+  p.name = po.name.empty() ? fmt::format("{}{}", po.type, i + 1) : po.name;
+  po.name = p.name;
+  if (po.type == "rail") {
+    p.kind = Probe::Kind::Rail;
+    p.x_m = po.x_m;
+    if (!T.on_rail(po.x_m)) problems.push_back(at_key(c, fmt::format("output.probes[{}].x", i), "is not on the modelled rail"));
+  } else if (po.type == "fishplate") {
+    p.kind = Probe::Kind::Fishplate;
+    p.x_m = po.x_m;
+  } else if (po.type == "sleeper") {
+    p.kind = Probe::Kind::Sleeper;
+    p.support = T.support_of_sleeper(po.sleeper);
+    if (p.support < 0)
+      problems.push_back(at_key(c, fmt::format("output.probes[{}].sleeper", i),
+                                fmt::format("sleeper {} is not on the modelled track", po.sleeper)));
+  } else {
+    p.kind = Probe::Kind::Wheel;
+    p.vehicle_dof = m.vehicle.wheel_dofs[po.wheel - 1];
+  }
+  return p;
+}
+
+// Probes, and the vibration field for sound radiation: rail points every field_spacing, every sleeper.
+void build_probes_and_field(Model& m) {
+  Case& c = m.resolved;
+  std::vector<Diagnostic> problems;
+  for (std::size_t i = 0; i < c.output.probes.size(); ++i) m.interaction.probes.push_back(probe_of(m, i, problems));
+  if (!problems.empty()) throw InputError(problems);
+  if (c.sound.enabled || m.frequency_domain()) {
+    const auto& T = *m.track;
+    const double dxf = c.sound.field_spacing_m.value_or(0.5 * c.track.sleeper_spacing_m);
+    c.sound.field_spacing_m = dxf;
+    for (double x = T.x_min() + 0.5 * dxf; x < T.x_max(); x += dxf)
+      if (T.on_rail(x)) m.interaction.field_rail_x_m.push_back(x);
+    m.interaction.field_sleepers = true;
+  }
+}
+
+Model build_located(const Case& input) {
+  if (auto problems = validate_case(input); !problems.empty()) throw InputError(problems);
+  Model m;
+  m.resolved = input;
+  Case& c = m.resolved;
+  const bool explicit_scheme = c.run.scheme == "central_difference";
+  if (c.track.mass_matrix == "auto") c.track.mass_matrix = explicit_scheme ? "lumped" : "consistent";
+  if (explicit_scheme && c.track.mass_matrix != "lumped")
+    throw InputError(at_key(c, "track.mass_matrix", "central_difference needs the lumped mass matrix"));
+
+  // Vehicle and the stretch its wheels cover.
+  m.vehicle = vehicle::build_vehicle(c.vehicle, kGravity);
+  const double offset_max = *std::max_element(m.vehicle.wheel_offset_m.begin(), m.vehicle.wheel_offset_m.end());
+  const double x_lo = c.run.start_position_m - offset_max;
+  const double x_hi = c.run.start_position_m + c.run.travel_distance_m;
+
+  TrackBuild tb = build_track_layout(c, x_lo, x_hi, c.track.mass_matrix == "lumped");
+  m.rail = tb.rail;
+  m.warnings = tb.warnings;
+  m.bending_wavelength_at_max_frequency_m = tb.wavelength_m;
+  m.track = std::make_unique<track::FeTrack>(tb.layout);
+  build_contact(m);
+
+  add_rail_geometry(m, x_lo, x_hi);
+  if (m.frequency_domain() && (!c.vehicle.flats.empty() || c.track.joint.enabled))
+    m.warnings.push_back("run.domain = \"frequency\" is a linear rolling-noise model: the wheel flats and the "
+                         "joint are ignored (use the time domain for impacts)");
+  if (!m.frequency_domain()) add_synthesised_roughness(m, x_lo, x_hi);
+  add_wheel_surfaces(m);
+
+  const double dt = choose_time_step(m, explicit_scheme);
+  build_settings_and_trajectories(m, explicit_scheme, dt);
+  build_probes_and_field(m);
+  m.interaction.track = m.track.get();
+  m.interaction.vehicle = &m.vehicle;
+  return m;
+}
+
+}  // namespace
+
+Model::Model(Model&& o) noexcept { *this = std::move(o); }
+
+Model& Model::operator=(Model&& o) noexcept {
+  resolved = std::move(o.resolved);
+  rail = std::move(o.rail);
+  track = std::move(o.track);
+  vehicle = std::move(o.vehicle);
+  hertz = o.hertz;
+  rail_surface = std::move(o.rail_surface);
+  wheel_surfaces = std::move(o.wheel_surfaces);
+  interaction = std::move(o.interaction);
+  settings = o.settings;
+  stable_time_step_s = o.stable_time_step_s;
+  bending_wavelength_at_max_frequency_m = o.bending_wavelength_at_max_frequency_m;
+  warnings = std::move(o.warnings);
+  interaction.track = track.get();
+  interaction.vehicle = &vehicle;
+  return *this;
+}
+
+Model build(const Case& c) {
+  try {
+    return build_located(c);
+  } catch (const InputError& e) {
+    throw config::with_locations(c, e);
+  }
+}
+
+Diagnostic at_key(const Case& c, const std::string& key, const std::string& rule, const std::string& value) {
+  const auto loc = c.locate(key);
+  return Diagnostic{loc.file, loc.line, loc.column, key, value.empty() ? loc.text : value, rule};
+}
+
+std::string resolve_path(const Case& c, const std::string& p) {
+  if (p.empty() || p[0] == '/' || c.source_file.empty()) return p;
+  const auto slash = c.source_file.rfind('/');
+  return slash == std::string::npos ? p : c.source_file.substr(0, slash + 1) + p;
+}
+
+acoustics::SourceGeometry source_geometry(const Model& m) {
+  const Case& c = m.resolved;
+  acoustics::SourceGeometry g;
+  g.rail_section = m.rail.name;
+  g.rail_head_width_m = m.rail.head_width_m;
+  g.rail_foot_width_m = m.rail.foot_width_m;
+  g.slab_track = c.track.type == "slab";
+  g.slab_width_m = c.track.slab.width_m;
+  g.support_spacing_m = c.track.sleeper_spacing_m;
+  g.wheel_radius_m = c.vehicle.wheel_radius_m;
+  for (double off : m.vehicle.wheel_offset_m) g.wheel_start_x_m.push_back(m.settings.lead_start_x_m - off);
+  g.speed_m_per_s = m.settings.speed_m_per_s;
+  return g;
+}
+
+std::vector<acoustics::Receiver> receivers(const Case& c) {
+  return acoustics::receivers(c.sound, c.track.joint.enabled ? c.track.joint.position_m : 0.0);
+}
+
+}  // namespace railnoise::pipeline

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "railnoise/pipeline/pipeline.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "railnoise/output/spectra.hpp"
+
+namespace railnoise::pipeline {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Solution solve(const Model& m, const Progress& progress, std::optional<CaseSpectra>* spectra) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Solution s;
+  if (m.frequency_domain()) {
+    std::optional<CaseSpectra> local;
+    std::optional<CaseSpectra>& cache = spectra ? *spectra : local;
+    if (!cache) cache = case_spectra(m);
+    s.frequency = case_vibration(m, *cache);
+    s.frequency_rail_model = cache->spectra.rail_model;
+  } else {
+    s.time = dynamics::simulate(m.interaction, m.settings, progress);
+  }
+  s.wall_time_s = seconds_since(t0);
+  return s;
+}
+
+field::VibrationField vibration_field(const Model& m, const Solution& s) {
+  if (s.frequency) return frequency::vibration_field(*s.frequency);
+  RAILNOISE_ASSERT(s.time.has_value(), "a solution holds the time or the frequency domain");
+  return vibration_field(m, *s.time);
+}
+
+field::VibrationField vibration_field(const Model& m, const dynamics::InteractionResult& r) {
+  const auto& h = r.field;
+  const double duration = static_cast<double>(h.samples()) / h.sampling_rate_Hz;
+  const auto bands = output::valid_bands(signal::BandKind::third_octave, 2.0 / duration,
+                                         m.resolved.run.max_frequency_Hz, h.sampling_rate_Hz, false);
+  return field::from_histories(h, bands);
+}
+
+acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, const dynamics::InteractionResult* time) {
+  auto out = acoustics::compute_sound(f, source_geometry(m), m.resolved.sound, receivers(m.resolved),
+                                      time ? &time->field : nullptr);
+  if (time) out.track_input_power_W = dynamics::track_input_power(*time);
+  return out;
+}
+
+acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f) {
+  return sound(m, f, s.time ? &*s.time : nullptr);
+}
+
+acoustics::SoundResult sound(const Model& m, const dynamics::InteractionResult& r) {
+  return sound(m, vibration_field(m, r), &r);
+}
+
+RunResult run(const config::Case& c, const RunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!c.run.speeds_m_per_s.empty())
+    throw InputError(at_key(c, "run.speeds", "this case is a speed study: run it as one (railnoise run, "
+                                             "pipeline::run_speed_study, railnoise.speed_study) or set run.speeds = []"));
+  RunResult r{build(c), {}, {}, {}, {}, {}, 0};
+  r.warnings = r.model.warnings;
+  if (o.built) o.built(r.model);
+  r.solution = solve(r.model, o.progress);
+  if (r.model.resolved.sound.enabled || r.model.frequency_domain()) {
+    r.field = vibration_field(r.model, r.solution);
+    r.sound = sound(r.model, r.solution, *r.field);
+    r.warnings.insert(r.warnings.end(), r.sound->warnings.begin(), r.sound->warnings.end());
+  }
+  if (r.sound && r.solution.time && r.model.resolved.sound.compare_without_flats) {
+    config::Case smooth = r.model.resolved;
+    smooth.vehicle.flats.clear();
+    if (o.message) o.message("second run without the wheel flats");
+    const Model m2 = build(smooth);
+    const Solution s2 = solve(m2);
+    r.sound_without_defects = sound(m2, s2, vibration_field(m2, s2));
+  }
+  r.wall_time_s = seconds_since(t0);
+  return r;
+}
+
+std::vector<Diagnostic> check(const config::Case& c, std::vector<std::string>* warnings) {
+  auto problems = validate_case(c);
+  if (!problems.empty()) return problems;
+  try {
+    const Model m = build(c);
+    if (warnings) *warnings = m.warnings;
+  } catch (const InputError& e) {
+    return e.diagnostics();
+  }
+  return {};
+}
+
+}  // namespace railnoise::pipeline

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The run pipeline: the one place that knows the case and every stage. The command line, the
+// speed study and the Python bindings all go through it.
+//
+//   Case ──build──▶ Model ──solve──▶ Solution ──vibration_field──▶ VibrationField
+//        ──sound──▶ SoundResult ──write──▶ results folder
+//
+// run() does all of it; a script can drive it stage by stage and change a value between stages
+// (e.g. a model's Hertz constant before solve, or the field before sound). Library code does not
+// print: progress and notes go to the callbacks of RunOptions.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "railnoise/acoustics/sound_model.hpp"
+#include "railnoise/config/case.hpp"
+#include "railnoise/dynamics/frf.hpp"
+#include "railnoise/dynamics/interaction.hpp"
+#include "railnoise/field/vibration_field.hpp"
+#include "railnoise/frequency/rolling.hpp"
+#include "railnoise/pipeline/frequency_path.hpp"
+#include "railnoise/pipeline/model.hpp"
+#include "railnoise/study/speed_study.hpp"
+
+namespace railnoise::pipeline {
+
+// (fraction done, simulated time in s, wall time in s), every 2000 steps and at the end.
+using Progress = dynamics::ProgressCallback;
+
+struct RunOptions {
+  Progress progress;                                   // time-domain solver progress
+  std::function<void(const std::string&)> message;     // notes for the user (e.g. a second run)
+  std::function<void(const Model&)> built;             // after build, before solve (warnings, sizes)
+};
+
+// Stage 2: the solver's result, by domain.
+struct Solution {
+  std::optional<dynamics::InteractionResult> time;               // run.domain = "time"
+  std::optional<frequency::FrequencyDomainVibration> frequency;  // run.domain = "frequency"
+  std::string frequency_rail_model;                              // frequency: the rail model used
+  double wall_time_s = 0;
+};
+
+// Runs the solver of the model's domain. Frequency domain: the speed-independent receptances are
+// taken from *spectra if it holds them, else computed (and stored there when spectra is given).
+Solution solve(const Model& m, const Progress& progress = {}, std::optional<CaseSpectra>* spectra = nullptr);
+
+// Stage 3: band mean squares of the surface velocities (third octaves up to run.max_frequency).
+field::VibrationField vibration_field(const Model& m, const Solution& s);
+
+// Stage 4: sound at the case's receivers (with the pass-by history for a time-domain solution).
+acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f);
+// The same from a field alone (no pass-by history), or with the time-domain result it came from.
+acoustics::SoundResult sound(const Model& m, const field::VibrationField& f,
+                             const dynamics::InteractionResult* time = nullptr);
+
+// Shortcuts for a time-domain result (tests, scripts): its field, and its sound.
+field::VibrationField vibration_field(const Model& m, const dynamics::InteractionResult& r);
+acoustics::SoundResult sound(const Model& m, const dynamics::InteractionResult& r);
+
+struct RunResult {
+  Model model;  // holds the resolved case and the model warnings
+  Solution solution;
+  std::optional<field::VibrationField> field;                   // computed when there is sound
+  std::optional<acoustics::SoundResult> sound;                  // sound.enabled (always in frequency)
+  std::optional<acoustics::SoundResult> sound_without_defects;  // sound.compare_without_flats
+  std::vector<std::string> warnings;                            // the model's, then the sound stage's
+  double wall_time_s = 0;                                       // the whole run
+  const config::Case& resolved() const { return model.resolved; }
+};
+
+// The whole run of a case without run.speeds (a case with run.speeds is a study: an InputError
+// at run.speeds says so).
+RunResult run(const config::Case& c, const RunOptions& options = {});
+
+// The results folder: --out, else output.directory, else results/<name>.
+std::string results_directory(const config::Case& c, const std::string& out_option = "");
+// Writes the run's files into dir (atomically) and returns their names, in the order written.
+std::vector<std::string> write(const RunResult& r, const std::string& dir);
+
+// The case at each speed of run.speeds (sound must be enabled): each run's results into
+// <dir>/speed_<V>kmh/, then speed_study.csv and speed_study.json into dir (dir "": no files).
+study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, const RunOptions& options = {});
+
+// The virtual hammer test of the track of a case (railnoise frf).
+struct FrfRun {
+  config::Case resolved;
+  dynamics::FrfResult result;
+};
+FrfRun frf(const config::Case& c);
+// frf.csv, frf_summary.json, case.resolved.toml; returns their names.
+std::vector<std::string> write_frf(const FrfRun& r, const std::string& dir);
+
+// Every problem of a case that can be found without solving it (railnoise check): the cross-field
+// checks, then whatever building the models finds. The model warnings go to *warnings.
+std::vector<Diagnostic> check(const config::Case& c, std::vector<std::string>* warnings = nullptr);
+
+}  // namespace railnoise::pipeline

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The speed study of a case (seed 002): one run per speed of run.speeds, then the fits.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "railnoise/output/results.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
+
+namespace railnoise::pipeline {
+
+study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, const RunOptions& o) {
+  if (!c.sound.enabled)
+    throw InputError(at_key(c, "run.speeds", "a speed study reports sound levels: set sound.enabled = true"));
+  study::SpeedStudy st;
+  std::optional<CaseSpectra> spectra;  // frequency domain: speed independent, once
+  for (double v : c.run.speeds_m_per_s) {
+    config::Case ci = c;
+    ci.run.speed_m_per_s = v;
+    ci.run.speeds_m_per_s.clear();
+    RunResult r{build(ci), {}, {}, {}, {}, {}, 0};
+    if (o.message) o.message(fmt::format("speed study: {:.1f} km/h", v * 3.6));
+    r.warnings = r.model.warnings;
+    if (o.built) o.built(r.model);
+    r.solution = solve(r.model, o.progress, &spectra);
+    r.field = vibration_field(r.model, r.solution);
+    r.sound = sound(r.model, r.solution, *r.field);
+    study::SpeedPoint p;
+    p.speed_m_per_s = v;
+    p.directory = dir.empty() ? std::string() : fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
+    p.sound = *r.sound;
+    if (r.solution.time && !r.solution.time->wheels.empty()) p.peak_force_N = r.solution.time->wheels[0].peak_force_N;
+    if (!dir.empty()) write(r, p.directory);
+    st.points.push_back(std::move(p));
+  }
+  study::fit_series(st);
+  if (!dir.empty() && !st.points.empty()) {
+    output::write_file_atomic(dir + "/speed_study.csv", study::speed_study_csv(st));
+    output::write_file_atomic(dir + "/speed_study.json", study::speed_study_json(st));
+  }
+  return st;
+}
+
+}  // namespace railnoise::pipeline

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Cross-field checks of a case (railnoise check): every problem at once, each at its key.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "railnoise/acoustics/bem2d/geometry.hpp"
+#include "railnoise/core/csv.hpp"
+#include "railnoise/pipeline/model.hpp"
+
+namespace railnoise::pipeline {
+
+using config::Case;
+
+namespace {
+
+void check_fishplate(const Case& c, std::vector<Diagnostic>& p) {
+  const auto& j = c.track.joint;
+  if (j.fishplate.length_m <= j.gap_m) p.push_back(at_key(c, "track.joint.fishplate.length", "must be longer than the gap"));
+  for (std::size_t i = 0; i < j.fishplate.bolt_offsets_m.size(); ++i) {
+    const double b = j.fishplate.bolt_offsets_m[i];
+    if (std::abs(b) > 0.5 * j.fishplate.length_m)
+      p.push_back(at_key(c, "track.joint.fishplate.bolt_offsets",
+                         fmt::format("bolt {} at {} m lies outside the fishplate (half-length {} m)", i + 1, b,
+                                     0.5 * j.fishplate.length_m)));
+    if (std::abs(b) <= 0.5 * j.gap_m)
+      p.push_back(at_key(c, "track.joint.fishplate.bolt_offsets", fmt::format("bolt {} at {} m lies in the gap", i + 1, b)));
+  }
+  bool left = false, right = false;
+  for (double b : j.fishplate.bolt_offsets_m) (b < 0 ? left : right) = true;
+  if (!left || !right)
+    p.push_back(at_key(c, "track.joint.fishplate.bolt_offsets", "the fishplate needs bolts on both sides of the gap"));
+}
+
+// Largest distance of a wheel behind the first one.
+double wheel_offset_max(const Case& c) {
+  return c.vehicle.model == "car" ? c.vehicle.bogie_centre_distance_m + c.vehicle.bogie_wheelbase_m : 0.0;
+}
+
+void check_joint(const Case& c, std::vector<Diagnostic>& p) {
+  const auto& j = c.track.joint;
+  if (!j.enabled) return;
+  if (j.fishplate.enabled) check_fishplate(c, p);
+  if (j.dip_depth_m > 0 && j.dip_length_m <= j.gap_m)
+    p.push_back(at_key(c, "track.joint.dip_length", "must be longer than the gap"));
+  // Sleepers inside the gap.
+  const double s = c.track.sleeper_spacing_m, o = c.track.sleeper_offset_m;
+  const double k = std::round((j.position_m - o) / s);
+  if (std::abs(o + k * s - j.position_m) <= 0.5 * j.gap_m)
+    p.push_back(at_key(c, "track.joint.position",
+                       fmt::format("sleeper {} at x = {} m lies in the joint gap; move the joint or "
+                                   "track.sleeper_offset", static_cast<int>(k), o + k * s)));
+  // Where the wheels go.
+  const double x0 = c.run.start_position_m, x1 = x0 + c.run.travel_distance_m, offset_max = wheel_offset_max(c);
+  if (j.position_m < x0 - offset_max || j.position_m > x1)
+    p.push_back(at_key(c, "track.joint.position",
+                       fmt::format("the joint is outside the stretch the wheels travel, [{:.3f}, {:.3f}] m: "
+                                   "no wheel would reach it (change run.start_position or run.travel_distance)",
+                                   x0 - offset_max, x1)));
+}
+
+int wheel_count(const Case& c) { return c.vehicle.model == "car" ? 4 : 1; }
+
+void check_flat(const Case& c, std::size_t i, std::vector<Diagnostic>& p) {
+  const auto& f = c.vehicle.flats[i];
+  const std::string key = fmt::format("vehicle.flats[{}]", i);
+  const int n_wheels = wheel_count(c);
+  if (f.wheel > n_wheels)
+    p.push_back(at_key(c, key + ".wheel", fmt::format("vehicle model \"{}\" has {} wheel(s)", c.vehicle.model, n_wheels)));
+  if (f.length_m.has_value() == f.depth_m.has_value()) {
+    const bool both = f.length_m.has_value();
+    const auto loc = c.locate(key + (both ? ".depth" : ".shape"));
+    p.push_back(Diagnostic{loc.file.empty() ? c.source_file : loc.file, loc.line, loc.column, key,
+                           both ? fmt::format("length = {}, depth = {}", c.locate(key + ".length").text, loc.text)
+                                : std::string("neither length nor depth"),
+                           "give exactly one of length or depth"});
+  }
+  const double R = c.vehicle.wheel_radius_m;
+  if (f.length_m && *f.length_m >= 2 * R) p.push_back(at_key(c, key + ".length", "must be shorter than the wheel diameter"));
+  if (f.depth_m && *f.depth_m >= 0.1 * R) p.push_back(at_key(c, key + ".depth", "must be below 10 % of the wheel radius"));
+}
+
+void check_vehicle(const Case& c, std::vector<Diagnostic>& p) {
+  if (c.vehicle.model == "car" && c.vehicle.bogie_wheelbase_m >= c.vehicle.bogie_centre_distance_m)
+    p.push_back(at_key(c, "vehicle.bogie_wheelbase", "must be shorter than vehicle.bogie_centre_distance"));
+  for (std::size_t i = 0; i < c.vehicle.flats.size(); ++i) check_flat(c, i, p);
+  for (std::size_t i = 0; i < c.track.support_overrides.size(); ++i)
+    if (c.track.support_overrides[i].sleepers.empty())
+      p.push_back(at_key(c, fmt::format("track.support_overrides[{}].sleepers", i), "must list at least one sleeper"));
+}
+
+void check_probes(const Case& c, std::vector<Diagnostic>& p) {
+  const auto& j = c.track.joint;
+  for (std::size_t i = 0; i < c.output.probes.size(); ++i) {
+    const auto& pr = c.output.probes[i];
+    const std::string key = fmt::format("output.probes[{}]", i);
+    if (pr.type == "wheel" && pr.wheel > wheel_count(c))
+      p.push_back(at_key(c, key + ".wheel", fmt::format("the vehicle has {} wheel(s)", wheel_count(c))));
+    if (pr.type == "fishplate" && !(j.enabled && j.fishplate.enabled))
+      p.push_back(at_key(c, key + ".type", "a fishplate probe needs track.joint with a fishplate"));
+    if (pr.type == "fishplate" && std::abs(pr.x_m - j.position_m) > 0.5 * j.fishplate.length_m)
+      p.push_back(at_key(c, key + ".x", "lies outside the fishplate"));
+    if (pr.type == "rail" && j.enabled && std::abs(pr.x_m - j.position_m) < 0.5 * j.gap_m)
+      p.push_back(at_key(c, key + ".x", "lies in the joint gap (there is no rail there)"));
+  }
+}
+
+// Sizes a run can have on this kind of machine.
+void check_sizes(const Case& c, std::vector<Diagnostic>& p) {
+  const double dt_guess = c.run.time_step_s.value_or(1.0 / (20.0 * c.run.max_frequency_Hz));
+  const double steps = c.run.travel_distance_m / (c.run.speed_m_per_s * dt_guess);
+  if (steps < 1.0)
+    p.push_back(at_key(c, "run.travel_distance", fmt::format("is shorter than one time step at this speed "
+                                                            "({:.3g} m): nothing would be simulated",
+                                                            c.run.speed_m_per_s * dt_guess)));
+  if (steps > 2e7)
+    p.push_back(at_key(c, "run.travel_distance",
+                       fmt::format("needs {:.3g} time steps (more than 2e7): shorten the travel, raise "
+                                   "the speed or lower max_frequency", steps)));
+  if (c.frf.f_max_Hz <= c.frf.f_min_Hz) p.push_back(at_key(c, "frf.f_max", "must be above frf.f_min"));
+}
+
+// A user rail section for the 2D BEM: same number of y and z, a valid polygon.
+void check_rail_section_polygon(const Case& c, std::vector<Diagnostic>& p) {
+  const auto& sy = c.sound.rail_section_y_m;
+  const auto& sz = c.sound.rail_section_z_m;
+  if (sy.size() != sz.size()) {
+    p.push_back(at_key(c, "sound.rail_section_z", fmt::format("needs as many values as sound.rail_section_y ({})", sy.size())));
+    return;
+  }
+  if (sy.empty()) return;
+  acoustics::bem2d::Polygon poly;
+  for (std::size_t i = 0; i < sy.size(); ++i) poly.push_back({sy[i], sz[i]});
+  try {
+    (void)acoustics::bem2d::validate_polygon(poly, "sound.rail_section_y");
+  } catch (const InputError& e) {
+    for (auto d : e.diagnostics()) {
+      const auto loc = c.locate("sound.rail_section_y");
+      d.file = loc.file;
+      d.line = loc.line;
+      d.column = loc.column;
+      p.push_back(d);
+    }
+  }
+}
+
+// Files that must exist.
+void check_files(const Case& c, std::vector<Diagnostic>& p) {
+  for (auto [key, file] : {std::pair{"track.roughness_csv", c.track.roughness_csv},
+                           std::pair{"track.joint.profile_csv", c.track.joint.profile_csv},
+                           std::pair{"vehicle.wheel_roughness_csv", c.vehicle.wheel_roughness_csv}}) {
+    if (file.empty()) continue;
+    try {
+      (void)read_profile_csv(resolve_path(c, file), key);
+    } catch (const InputError& e) {
+      for (auto d : e.diagnostics()) p.push_back(d);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Diagnostic> validate_case(const Case& c) {
+  std::vector<Diagnostic> p;
+  check_joint(c, p);
+  check_vehicle(c, p);
+  check_probes(c, p);
+  check_sizes(c, p);
+  check_rail_section_polygon(c, p);
+  check_files(c, p);
+  return p;
+}
+
+}  // namespace railnoise::pipeline

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The results folder of a run: case.resolved.toml, summary.json, time_history.csv, spectra.csv
+// and the sound files (time domain); case.resolved.toml, summary.json and the sound files
+// (frequency domain); frf.csv and frf_summary.json (hammer test).
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "railnoise/config/case_io.hpp"
+#include "railnoise/output/results.hpp"
+#include "railnoise/output/sound_output.hpp"
+#include "railnoise/output/spectra.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
+#include "railnoise/signal/levels.hpp"
+
+namespace railnoise::pipeline {
+
+using nlohmann::json;
+
+namespace {
+
+json wheels_json(const dynamics::InteractionResult& r) {
+  json wheels = json::array();
+  for (const auto& w : r.wheels)
+    wheels.push_back({{"name", w.name},
+                      {"static_contact_force_N", w.static_force_N},
+                      {"peak_contact_force_N", w.peak_force_N},
+                      {"min_contact_force_N", w.min_force_N},
+                      {"contact_loss_duration_s", w.contact_loss_s},
+                      {"x_at_peak_m", w.x_at_peak_m},
+                      {"t_at_peak_s", w.t_at_peak_s}});
+  return wheels;
+}
+
+json track_json(const Model& m) {
+  const auto& T = *m.track;
+  return {{"rail", m.rail.name},
+          {"x_min_m", T.x_min()},
+          {"x_max_m", T.x_max()},
+          {"elements", T.element_count()},
+          {"element_length_max_m", T.max_element_length()},
+          {"element_length_min_m", T.min_element_length()},
+          {"bending_wavelength_at_max_frequency_m", m.bending_wavelength_at_max_frequency_m},
+          {"dofs", T.dof_count()},
+          {"half_bandwidth", T.half_bandwidth()},
+          {"sleepers", T.layout().supports.size()}};
+}
+
+json time_summary(const Model& m, const dynamics::InteractionResult& r) {
+  json j;
+  j["railnoise_version"] = RAILNOISE_VERSION;
+  j["case"] = m.resolved.name;
+  j["wheels"] = wheels_json(r);
+  j["run"] = {{"scheme", m.resolved.run.scheme},
+              {"dt_s", r.dt_s},
+              {"steps", r.steps},
+              {"simulated_time_s", r.dt_s * static_cast<double>(r.steps)},
+              {"wall_time_s", r.wall_time_s},
+              {"max_frequency_Hz", m.resolved.run.max_frequency_Hz},
+              {"stable_time_step_s", m.stable_time_step_s > 0 ? json(m.stable_time_step_s) : json(nullptr)},
+              {"speed_m_per_s", m.resolved.run.speed_m_per_s}};
+  j["track"] = track_json(m);
+  j["contact"] = {{"hertz_constant_N_per_m1.5", m.interaction.hertz_constant}};
+  j["validity"] = {
+      {"note", "Valid up to max_frequency: the time step gives >= 20 steps per period there, the mesh the "
+               "stated elements per bending wavelength. The rail is vertical-only; wheels are rigid."},
+      {"max_frequency_Hz", m.resolved.run.max_frequency_Hz}};
+  j["spectra"] = output::spectra_json(r, m.resolved.run.max_frequency_Hz);
+  j["warnings"] = m.warnings;
+  return j;
+}
+
+std::vector<double> levels_dB(const std::vector<double>& ms, double ref) {
+  std::vector<double> out;
+  for (double v : ms) out.push_back(signal::level_db(v, ref));
+  return out;
+}
+
+json frequency_summary(const Model& m, const frequency::FrequencyDomainVibration& f, const acoustics::SoundResult& s) {
+  std::vector<std::string> labels;
+  for (const auto& b : f.bands.bands) labels.push_back(b.label);
+  json j;
+  j["railnoise_version"] = RAILNOISE_VERSION;
+  j["case"] = m.resolved.name;
+  j["run"] = {{"domain", "frequency"}, {"speed_m_per_s", f.speed_m_per_s}, {"duration_s", f.duration_s}};
+  j["frequency"] = {{"bands_Hz", labels},
+                    {"contact_force_dB_re_1N", levels_dB(f.contact_force_ms, 1.0)},
+                    {"rail_velocity_at_contact_dB_re_1e-9m_per_s", levels_dB(f.rail_contact_ms, 1e-9)},
+                    {"roughness_dB_re_1um", levels_dB(f.roughness_ms, 1e-6)},
+                    {"decay_rate_dB_per_m", f.decay_rate_dB_per_m},
+                    {"decay_rate_en15461_dB_per_m", f.decay_rate_en15461_dB_per_m}};
+  j["sound"] = output::sound_json(s);
+  j["warnings"] = m.warnings;
+  return j;
+}
+
+// The sound files and summary.json's "sound" section (and the comparison without the defects).
+void write_sound(const RunResult& r, const std::string& dir, json& summary, std::vector<std::string>& files) {
+  if (!r.sound) return;
+  output::write_sound_results(dir, *r.sound);
+  files.insert(files.end(), {"sound.csv", "sound_power.csv", "radiation_efficiency.csv", "passby_level.csv"});
+  if (!r.solution.time) return;
+  summary["sound"] = output::sound_json(*r.sound);
+  if (r.sound_without_defects) {
+    output::write_file_atomic(dir + "/sound_comparison.csv", output::sound_comparison_csv(*r.sound, *r.sound_without_defects));
+    summary["sound"]["without_defects"] = output::sound_json(*r.sound_without_defects)["receivers"];
+    files.push_back("sound_comparison.csv");
+  }
+}
+
+}  // namespace
+
+std::string results_directory(const config::Case& c, const std::string& out_option) {
+  if (!out_option.empty()) return out_option;
+  if (!c.output.directory.empty()) return c.output.directory;
+  return "results/" + c.name;
+}
+
+std::vector<std::string> write(const RunResult& r, const std::string& dir) {
+  const Model& m = r.model;
+  std::vector<std::string> files = {"summary.json"};
+  json summary;
+  if (r.solution.time) {
+    const auto& t = *r.solution.time;
+    output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
+    output::write_file_atomic(dir + "/time_history.csv", output::time_history_csv(t));
+    output::write_file_atomic(dir + "/spectra.csv",
+                              output::spectra_csv(t, m.resolved.run.max_frequency_Hz, m.resolved.name));
+    files.insert(files.end(), {"time_history.csv", "spectra.csv", "case.resolved.toml"});
+    summary = time_summary(m, t);
+    write_sound(r, dir, summary, files);
+  } else {
+    RAILNOISE_ASSERT(r.solution.frequency && r.sound, "a frequency-domain run has a field and sound");
+    summary = frequency_summary(m, *r.solution.frequency, *r.sound);
+    output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
+    write_sound(r, dir, summary, files);
+    files.push_back("case.resolved.toml");
+  }
+  output::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  return files;
+}
+
+std::vector<std::string> write_frf(const FrfRun& run, const std::string& dir) {
+  const auto& r = run.result;
+  output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(run.resolved));
+  output::write_file_atomic(dir + "/frf.csv", output::frf_csv(r));
+  json j;
+  j["case"] = run.resolved.name;
+  json res = json::array();
+  for (const auto& x : r.resonances)
+    res.push_back({{"name", x.name}, {"estimate_Hz", x.estimate_Hz}, {"found_Hz", x.found_Hz}, {"curve", x.where}});
+  j["resonances"] = res;
+  j["peaks_above_sleeper_Hz"] = r.peaks_above_sleeper_Hz;
+  j["peaks_mid_span_Hz"] = r.peaks_mid_span_Hz;
+  j["track"] = {{"dofs", r.dofs}, {"element_length_m", r.element_length_m}, {"length_m", r.track_length_m}};
+  j["warnings"] = r.warnings;
+  output::write_file_atomic(dir + "/frf_summary.json", j.dump(2) + "\n");
+  return {"frf.csv", "frf_summary.json", "case.resolved.toml"};
+}
+
+}  // namespace railnoise::pipeline
