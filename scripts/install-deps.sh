@@ -14,6 +14,8 @@ PACKAGES=(
   nlohmann-json3-dev     # summary.json
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev       # benchmarks
+  python3-dev pybind11-dev python3-numpy  # Python bindings (build/python)
+  python3-pytest python3-matplotlib       # their tests and examples
 )
 
 missing=()

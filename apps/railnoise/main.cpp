@@ -14,8 +14,8 @@
 #include <sstream>
 
 #include "railnoise/analysis/analyze.hpp"
+#include "railnoise/analysis/options.hpp"
 #include "railnoise/config/case_io.hpp"
-#include "railnoise/config/units.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
@@ -166,41 +166,12 @@ int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets)
 }
 
 struct AnalyzeArgs {
-  std::string input, out, quantity, bands = "third-octave", weighting = "Z", lowpass, method = "fft";
-  std::vector<std::string> columns;
-  bool wavelet = false;
-  double calibration = 1.0;
+  std::string input, out;
+  analysis::AnalyzeTextOptions options;
 };
 
 int cmd_analyze(const AnalyzeArgs& args) {
-  auto bad = [&](const std::string& key, const std::string& value, const std::string& rule) {
-    throw InputError(Diagnostic{"", 0, 0, key, value, rule});
-  };
-  analysis::AnalyzeOptions o;
-  o.columns = args.columns;
-  if (!args.quantity.empty()) {
-    o.quantity = analysis::parse_quantity(args.quantity);
-    if (!o.quantity) bad("--quantity", args.quantity, "must be acceleration, velocity, pressure or force");
-  }
-  if (args.bands == "third-octave") o.bands = signal::BandKind::third_octave;
-  else if (args.bands == "octave") o.bands = signal::BandKind::octave;
-  else bad("--bands", args.bands, "must be third-octave or octave");
-  if (args.weighting == "A" || args.weighting == "a") o.weighting = signal::Weighting::A;
-  else if (args.weighting == "C" || args.weighting == "c") o.weighting = signal::Weighting::C;
-  else if (args.weighting == "Z" || args.weighting == "z") o.weighting = signal::Weighting::Z;
-  else bad("--weighting", args.weighting, "must be A, C or Z");
-  if (args.method == "fft") o.method = output::BandMethod::fft;
-  else if (args.method == "filter-bank") o.method = output::BandMethod::filter_bank;
-  else bad("--method", args.method, "must be fft or filter-bank");
-  if (!args.lowpass.empty()) {
-    std::string err;
-    const auto f = units::parse_as(args.lowpass, units::kFrequency, &err);
-    if (!f) bad("--lowpass", args.lowpass, err);
-    if (!(*f > 0)) bad("--lowpass", args.lowpass, "must be > 0 Hz");
-    o.lowpass_Hz = *f;
-  }
-  o.wavelet = args.wavelet;
-  o.calibration = args.calibration;
+  const analysis::AnalyzeOptions o = analysis::parse_options(args.options);
   const auto a = analysis::analyze_file(args.input, o);
   const std::string dir = args.out.empty() ? analysis::default_analysis_directory(args.input) : args.out;
   const auto files = analysis::write_analysis(dir, a);
@@ -272,14 +243,14 @@ int main(int argc, char** argv) {
   auto* analyze = app.add_subcommand("analyze", "band levels, overall and Fast levels, filtered signals of a measured "
                                                 "CSV (time column + signals) or WAV file");
   analyze->add_option("input", an.input, "CSV or WAV file")->required();
-  analyze->add_option("--column", an.columns, "signal column to analyse (repeatable; WAV: ch1, ch2, ...)")->take_all();
-  analyze->add_option("--quantity", an.quantity, "acceleration|velocity|pressure|force (default: from the column names; WAV: pressure)");
-  analyze->add_option("--bands", an.bands, "third-octave|octave (default third-octave)");
-  analyze->add_option("--weighting", an.weighting, "A|C|Z for band, Leq and Fast levels (default Z)");
-  analyze->add_option("--method", an.method, "band levels by fft (default, as spectra.csv) or filter-bank");
-  analyze->add_option("--lowpass", an.lowpass, "write zero-phase low-pass filtered signals, e.g. \"2 kHz\"");
-  analyze->add_flag("--wavelet", an.wavelet, "write the Morlet wavelet power map");
-  analyze->add_option("--calibration", an.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
+  analyze->add_option("--column", an.options.columns, "signal column to analyse (repeatable; WAV: ch1, ch2, ...)")->take_all();
+  analyze->add_option("--quantity", an.options.quantity, "acceleration|velocity|pressure|force (default: from the column names; WAV: pressure)");
+  analyze->add_option("--bands", an.options.bands, "third-octave|octave (default third-octave)");
+  analyze->add_option("--weighting", an.options.weighting, "A|C|Z for band, Leq and Fast levels (default Z)");
+  analyze->add_option("--method", an.options.method, "band levels by fft (default, as spectra.csv) or filter-bank");
+  analyze->add_option("--lowpass", an.options.lowpass, "write zero-phase low-pass filtered signals, e.g. \"2 kHz\"");
+  analyze->add_flag("--wavelet", an.options.wavelet, "write the Morlet wavelet power map");
+  analyze->add_option("--calibration", an.options.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
   analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
 
   auto* cases = app.add_subcommand("cases", "list the bundled cases");

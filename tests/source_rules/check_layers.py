@@ -57,7 +57,8 @@ def violations(src_dir):
                         if len(parts) < 3 or parts[0] != 'railnoise':
                             continue
                         dep = parts[1]
-                        if dep != module and dep not in rules[module]:
+                        header = '/'.join(parts[1:])  # an entry may name one header: config/units.hpp
+                        if dep != module and dep not in rules[module] and header not in rules[module]:
                             found.append(f"{path}:{n}: {module}/ includes {inc}, but LAYERS allows {module}/ "
                                          f"only {' '.join(sorted(rules[module])) or 'nothing'}")
     return found

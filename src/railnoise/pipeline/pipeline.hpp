@@ -80,6 +80,12 @@ RunResult run(const config::Case& c, const RunOptions& options = {});
 std::string results_directory(const config::Case& c, const std::string& out_option = "");
 // Writes the run's files into dir (atomically) and returns their names, in the order written.
 std::vector<std::string> write(const RunResult& r, const std::string& dir);
+// The same from the stages (sound may be null for a time-domain run without sound).
+std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                               const acoustics::SoundResult* sound_without_defects, const std::string& dir);
+// summary.json of a run, as written.
+std::string summary_json(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                         const acoustics::SoundResult* sound_without_defects);
 
 // The case at each speed of run.speeds (sound must be enabled): each run's results into
 // <dir>/speed_<V>kmh/, then speed_study.csv and speed_study.json into dir (dir "": no files).

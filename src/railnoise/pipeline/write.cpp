@@ -94,18 +94,30 @@ json frequency_summary(const Model& m, const frequency::FrequencyDomainVibration
   return j;
 }
 
-// The sound files and summary.json's "sound" section (and the comparison without the defects).
-void write_sound(const RunResult& r, const std::string& dir, json& summary, std::vector<std::string>& files) {
-  if (!r.sound) return;
-  output::write_sound_results(dir, *r.sound);
-  files.insert(files.end(), {"sound.csv", "sound_power.csv", "radiation_efficiency.csv", "passby_level.csv"});
-  if (!r.solution.time) return;
-  summary["sound"] = output::sound_json(*r.sound);
-  if (r.sound_without_defects) {
-    output::write_file_atomic(dir + "/sound_comparison.csv", output::sound_comparison_csv(*r.sound, *r.sound_without_defects));
-    summary["sound"]["without_defects"] = output::sound_json(*r.sound_without_defects)["receivers"];
-    files.push_back("sound_comparison.csv");
+// summary.json: the solver's figures and, with sound, its "sound" section (time domain).
+json summary_of(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                const acoustics::SoundResult* without) {
+  if (!s.time) {
+    RAILNOISE_ASSERT(s.frequency && sound, "a frequency-domain run has a field and sound");
+    return frequency_summary(m, *s.frequency, *sound);
   }
+  json summary = time_summary(m, *s.time);
+  if (sound) {
+    summary["sound"] = output::sound_json(*sound);
+    if (without) summary["sound"]["without_defects"] = output::sound_json(*without)["receivers"];
+  }
+  return summary;
+}
+
+// The sound files (and the comparison without the defects).
+void write_sound(const acoustics::SoundResult* sound, const acoustics::SoundResult* without, const std::string& dir,
+                 std::vector<std::string>& files) {
+  if (!sound) return;
+  output::write_sound_results(dir, *sound);
+  files.insert(files.end(), {"sound.csv", "sound_power.csv", "radiation_efficiency.csv", "passby_level.csv"});
+  if (!without) return;
+  output::write_file_atomic(dir + "/sound_comparison.csv", output::sound_comparison_csv(*sound, *without));
+  files.push_back("sound_comparison.csv");
 }
 
 }  // namespace
@@ -116,28 +128,32 @@ std::string results_directory(const config::Case& c, const std::string& out_opti
   return "results/" + c.name;
 }
 
-std::vector<std::string> write(const RunResult& r, const std::string& dir) {
-  const Model& m = r.model;
+std::string summary_json(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                         const acoustics::SoundResult* without) {
+  return summary_of(m, s, sound, without).dump(2) + "\n";
+}
+
+std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                               const acoustics::SoundResult* without, const std::string& dir) {
   std::vector<std::string> files = {"summary.json"};
-  json summary;
-  if (r.solution.time) {
-    const auto& t = *r.solution.time;
-    output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
-    output::write_file_atomic(dir + "/time_history.csv", output::time_history_csv(t));
+  output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
+  if (s.time) {
+    output::write_file_atomic(dir + "/time_history.csv", output::time_history_csv(*s.time));
     output::write_file_atomic(dir + "/spectra.csv",
-                              output::spectra_csv(t, m.resolved.run.max_frequency_Hz, m.resolved.name));
+                              output::spectra_csv(*s.time, m.resolved.run.max_frequency_Hz, m.resolved.name));
     files.insert(files.end(), {"time_history.csv", "spectra.csv", "case.resolved.toml"});
-    summary = time_summary(m, t);
-    write_sound(r, dir, summary, files);
+    write_sound(sound, without, dir, files);
   } else {
-    RAILNOISE_ASSERT(r.solution.frequency && r.sound, "a frequency-domain run has a field and sound");
-    summary = frequency_summary(m, *r.solution.frequency, *r.sound);
-    output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
-    write_sound(r, dir, summary, files);
+    write_sound(sound, nullptr, dir, files);
     files.push_back("case.resolved.toml");
   }
-  output::write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  output::write_file_atomic(dir + "/summary.json", summary_json(m, s, sound, without));
   return files;
+}
+
+std::vector<std::string> write(const RunResult& r, const std::string& dir) {
+  return write(r.model, r.solution, r.sound ? &*r.sound : nullptr,
+               r.sound_without_defects ? &*r.sound_without_defects : nullptr, dir);
 }
 
 std::vector<std::string> write_frf(const FrfRun& run, const std::string& dir) {
