@@ -112,7 +112,11 @@ void bind_case(py::module_& m) {
       .def_readonly("description", &config::Case::description)
       .def_readonly("source_file", &config::Case::source_file)
       .def("resolved_toml", [](const config::Case& c) { return config::write_resolved_case(c); },
-           "every value of the case in SI units, as case.resolved.toml");
+           "every value of the case in SI units, as case.resolved.toml")
+      .def("__repr__", [](const config::Case& c) {
+        return fmt::format("<railnoise.CaseData '{}' from {}: {} domain>", c.name,
+                           c.source_file.empty() ? std::string("<text>") : c.source_file, c.run.domain);
+      });
   m.def(
       "read_case",
       [](const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
@@ -369,7 +373,10 @@ void bind_sound(py::module_& m) {
       .def_readonly("track_input_power_W", &S::track_input_power_W)
       .def_readonly("warnings", &S::warnings)
       .def("to_json", [](const S& s) { return output::sound_json(s).dump(); })
-      .def("sound_csv", [](const S& s) { return output::sound_csv(s); });
+      .def("sound_csv", [](const S& s) { return output::sound_csv(s); })
+      .def("__repr__", [](const S& s) {
+        return fmt::format("<railnoise.Sound: {} bands, {} receiver results>", s.bands.size(), s.receivers.size());
+      });
   m.def(
       "sound",
       [](const ModelPtr& model, const SolutionPtr& s, const FieldPtr& f) {
@@ -507,7 +514,13 @@ void bind_analysis(py::module_& m) {
       .def_property_readonly("summary", [](const A& a) { return json_to_python(analysis::analysis_summary(a, {}).dump()); })
       .def_property_readonly("bands", [](const A& a) { return json_to_python(output::band_table_json(a.bands).dump()); })
       .def_property_readonly("notes", [](const A& a) { return a.notes; })
-      .def("write", [](const A& a, const std::string& dir) { return analysis::write_analysis(dir, a); });
+      .def("write", [](const A& a, const std::string& dir) { return analysis::write_analysis(dir, a); })
+      .def("__repr__", [](const A& a) {
+        std::string levels;
+        for (const auto& l : a.levels) levels += fmt::format("; {} Leq {:.1f} dB", l.name, l.leq_db);
+        return fmt::format("<railnoise.Analysis {} ({}): {} samples at {:.6g} Hz{}>", a.input.path, a.input.format,
+                           a.input.samples(), a.input.sampling_rate, levels);
+      });
   m.def(
       "analyze",
       [](const std::string& path, const analysis::AnalyzeTextOptions& t) {

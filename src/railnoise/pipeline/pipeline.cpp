@@ -63,14 +63,18 @@ acoustics::SoundResult sound(const Model& m, const dynamics::InteractionResult& 
 }
 
 RunResult run(const config::Case& c, const RunOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
   if (!c.run.speeds_m_per_s.empty())
     throw InputError(at_key(c, "run.speeds", "this case is a speed study: run it as one (railnoise run, "
                                              "pipeline::run_speed_study, railnoise.speed_study) or set run.speeds = []"));
+  return run_with_spectra(c, o, nullptr);
+}
+
+RunResult run_with_spectra(const config::Case& c, const RunOptions& o, std::optional<CaseSpectra>* spectra) {
+  const auto t0 = std::chrono::steady_clock::now();
   RunResult r{build(c), {}, {}, {}, {}, {}, 0};
   r.warnings = r.model.warnings;
   if (o.built) o.built(r.model);
-  r.solution = solve(r.model, o.progress);
+  r.solution = solve(r.model, o.progress, spectra);
   if (r.model.resolved.sound.enabled || r.model.frequency_domain()) {
     r.field = vibration_field(r.model, r.solution);
     r.sound = sound(r.model, r.solution, *r.field);

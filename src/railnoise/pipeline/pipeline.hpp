@@ -75,6 +75,9 @@ struct RunResult {
 // The whole run of a case without run.speeds (a case with run.speeds is a study: an InputError
 // at run.speeds says so).
 RunResult run(const config::Case& c, const RunOptions& options = {});
+// The same for any case (run.speeds is not looked at), reusing the frequency-domain receptances
+// held in *spectra (see solve); the speed study runs each speed through it.
+RunResult run_with_spectra(const config::Case& c, const RunOptions& options, std::optional<CaseSpectra>* spectra);
 
 // The results folder: --out, else output.directory, else results/<name>.
 std::string results_directory(const config::Case& c, const std::string& out_option = "");

@@ -18,13 +18,8 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
     config::Case ci = c;
     ci.run.speed_m_per_s = v;
     ci.run.speeds_m_per_s.clear();
-    RunResult r{build(ci), {}, {}, {}, {}, {}, 0};
     if (o.message) o.message(fmt::format("speed study: {:.1f} km/h", v * 3.6));
-    r.warnings = r.model.warnings;
-    if (o.built) o.built(r.model);
-    r.solution = solve(r.model, o.progress, &spectra);
-    r.field = vibration_field(r.model, r.solution);
-    r.sound = sound(r.model, r.solution, *r.field);
+    const RunResult r = run_with_spectra(ci, o, &spectra);
     study::SpeedPoint p;
     p.speed_m_per_s = v;
     p.directory = dir.empty() ? std::string() : fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
