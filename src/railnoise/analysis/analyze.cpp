@@ -154,49 +154,63 @@ TimeSeries read_time_series(const std::string& path, double calibration) {
   return s;
 }
 
-Analysis analyze(TimeSeries input, const AnalyzeOptions& o) {
-  Analysis a;
-  a.options = o;
+namespace {
+
+// The quantity of a signal column: --quantity, pressure for a WAV file, else from the column's name.
+std::optional<signal::Quantity> column_quantity(const std::string& name, bool wav, const AnalyzeOptions& o) {
+  return o.quantity ? o.quantity : (wav ? std::optional(signal::Quantity::pressure) : quantity_from_name(name));
+}
+
+// The columns named by --column, each with its quantity.
+std::vector<std::size_t> select_named_columns(const TimeSeries& input, const AnalyzeOptions& o, Analysis& a) {
   const std::string& path = input.path;
   const bool wav = input.format.starts_with("WAV");
-  // Select the columns and their quantities.
   std::vector<std::size_t> chosen;
-  if (!o.columns.empty()) {
-    for (const auto& name : o.columns) {
-      auto it = std::find(input.names.begin(), input.names.end(), name);
-      if (it == input.names.end()) {
-        if (!input.time_column.empty() && name == input.time_column)
-          fail(path, "is the time column, not a signal", "--column", name);
-        fail(path, fmt::format("unknown column; the signal columns are: {}", fmt::join(input.names, ", ")),
-             "--column", name);
-      }
-      const auto c = static_cast<std::size_t>(it - input.names.begin());
-      auto q = o.quantity ? o.quantity : (wav ? std::optional(signal::Quantity::pressure) : quantity_from_name(name));
-      if (!q)
-        fail(path, "cannot tell the quantity of this column from its name: give --quantity "
-                   "acceleration|velocity|pressure|force", "--column", name);
-      chosen.push_back(c);
-      a.quantities.push_back(*q);
+  for (const auto& name : o.columns) {
+    auto it = std::find(input.names.begin(), input.names.end(), name);
+    if (it == input.names.end()) {
+      if (!input.time_column.empty() && name == input.time_column)
+        fail(path, "is the time column, not a signal", "--column", name);
+      fail(path, fmt::format("unknown column; the signal columns are: {}", fmt::join(input.names, ", ")),
+           "--column", name);
     }
-  } else {
-    std::vector<std::string> skipped;
-    for (std::size_t c = 0; c < input.names.size(); ++c) {
-      auto q = o.quantity ? o.quantity
-                          : (wav ? std::optional(signal::Quantity::pressure) : quantity_from_name(input.names[c]));
-      if (!q) {
-        skipped.push_back(input.names[c]);
-        continue;
-      }
-      chosen.push_back(c);
-      a.quantities.push_back(*q);
-    }
-    if (chosen.empty())
-      fail(path, fmt::format("no column's quantity can be told from its name ({}): give --quantity or --column",
-                             fmt::join(input.names, ", ")));
-    if (!skipped.empty())
-      a.notes.push_back(fmt::format("left out (quantity unknown; use --column and --quantity): {}",
-                                    fmt::join(skipped, ", ")));
+    const auto c = static_cast<std::size_t>(it - input.names.begin());
+    auto q = column_quantity(name, wav, o);
+    if (!q)
+      fail(path, "cannot tell the quantity of this column from its name: give --quantity "
+                 "acceleration|velocity|pressure|force", "--column", name);
+    chosen.push_back(c);
+    a.quantities.push_back(*q);
   }
+  return chosen;
+}
+
+// Without --column: every column whose quantity is known; the others are noted as left out.
+std::vector<std::size_t> select_known_columns(const TimeSeries& input, const AnalyzeOptions& o, Analysis& a) {
+  const std::string& path = input.path;
+  const bool wav = input.format.starts_with("WAV");
+  std::vector<std::size_t> chosen;
+  std::vector<std::string> skipped;
+  for (std::size_t c = 0; c < input.names.size(); ++c) {
+    auto q = column_quantity(input.names[c], wav, o);
+    if (!q) {
+      skipped.push_back(input.names[c]);
+      continue;
+    }
+    chosen.push_back(c);
+    a.quantities.push_back(*q);
+  }
+  if (chosen.empty())
+    fail(path, fmt::format("no column's quantity can be told from its name ({}): give --quantity or --column",
+                           fmt::join(input.names, ", ")));
+  if (!skipped.empty())
+    a.notes.push_back(fmt::format("left out (quantity unknown; use --column and --quantity): {}",
+                                  fmt::join(skipped, ", ")));
+  return chosen;
+}
+
+// a.input: the record with the chosen columns only (moved out of input).
+void take_columns(TimeSeries& input, const std::vector<std::size_t>& chosen, Analysis& a) {
   a.input.path = input.path;
   a.input.format = input.format;
   a.input.time_column = input.time_column;
@@ -206,65 +220,87 @@ Analysis analyze(TimeSeries input, const AnalyzeOptions& o) {
     a.input.names.push_back(input.names[c]);
     a.input.columns.push_back(std::move(input.columns[c]));
   }
+}
+
+// Band levels: the code path of spectra.csv.
+void compute_bands(Analysis& a, const AnalyzeOptions& o) {
+  const double fs = a.input.sampling_rate;
+  std::vector<output::BandSignal> signals;
+  for (std::size_t i = 0; i < a.input.columns.size(); ++i)
+    signals.push_back({a.input.names[i], a.quantities[i], a.input.columns[i]});
+  output::BandTableOptions bo;
+  bo.kind = o.bands;
+  bo.method = o.method;
+  bo.weighting = o.weighting;
+  bo.references = o.references;
+  bo.time_span = "the whole record";
+  a.bands = output::compute_band_table(signals, fs, bo);
+  if (a.bands.bands.bands.empty())
+    a.notes.push_back(fmt::format("the record ({} s) is too short for any band between 2/T and fs/2",
+                                  a.bands.duration_s));
+}
+
+// Overall levels and Fast histories.
+void compute_levels(Analysis& a, const AnalyzeOptions& o) {
+  const double fs = a.input.sampling_rate;
+  const double tau = signal::time_constant(signal::TimeWeighting::fast);
+  const double interval = o.level_interval_s > 1.0 / fs ? o.level_interval_s : 0.0;
+  for (std::size_t i = 0; i < a.input.columns.size(); ++i) {
+    const auto& x = a.input.columns[i];
+    SignalLevels l;
+    l.name = a.input.names[i];
+    l.quantity = a.quantities[i];
+    l.reference = o.references.of(l.quantity);
+    const double ms = signal::mean_square(x);
+    l.rms = std::sqrt(ms);
+    const std::vector<double> xw = signal::apply_weighting(x, fs, o.weighting);
+    l.leq_db = signal::level_db(signal::mean_square(xw), l.reference);
+    l.lfmax_db = signal::max_time_weighted_level(xw, fs, tau, l.reference);
+    if (l.quantity == signal::Quantity::pressure) {
+      l.laeq_db = signal::laeq_db(x, fs, l.reference);
+      l.lafmax_db = signal::lafmax_db(x, fs, l.reference);
+    }
+    a.levels.push_back(l);
+    auto h = signal::time_weighted_level(xw, fs, tau, l.reference, interval);
+    for (auto& t : h.time) t += a.input.t0;
+    a.fast.push_back(std::move(h));
+  }
+}
+
+// Morlet wavelet power maps (--wavelet).
+void compute_wavelets(Analysis& a, const AnalyzeOptions& o, const std::string& path) {
   const double fs = a.input.sampling_rate;
   const std::size_t n = a.input.samples();
+  if (n > kMaxWaveletSamples)
+    fail(path, fmt::format("--wavelet handles records of at most {} samples; this one has {}: cut the record "
+                           "or pick a part of it", kMaxWaveletSamples, n), "--wavelet");
+  signal::WaveletOptions wo;
+  wo.f_lo = a.bands.f_lo;
+  wo.f_hi = 0.4 * fs;
+  if (o.lowpass_Hz > 0) wo.f_hi = std::min(wo.f_hi, o.lowpass_Hz);
+  wo.scales = o.wavelet_scales;
+  if (!(wo.f_hi > wo.f_lo)) fail(path, "the record is too short for a wavelet map (2/T is above 0.4 fs)", "--wavelet");
+  for (const auto& x : a.input.columns) a.wavelets.push_back(signal::morlet_wavelet_power(x, fs, wo));
+}
+}  // namespace
+
+Analysis analyze(TimeSeries input, const AnalyzeOptions& o) {
+  Analysis a;
+  a.options = o;
+  const std::string& path = input.path;
+  // Select the columns and their quantities.
+  const std::vector<std::size_t> chosen =
+      o.columns.empty() ? select_known_columns(input, o, a) : select_named_columns(input, o, a);
+  take_columns(input, chosen, a);
+  const double fs = a.input.sampling_rate;
 
   try {
-    // Band levels: the code path of spectra.csv.
-    std::vector<output::BandSignal> signals;
-    for (std::size_t i = 0; i < chosen.size(); ++i)
-      signals.push_back({a.input.names[i], a.quantities[i], a.input.columns[i]});
-    output::BandTableOptions bo;
-    bo.kind = o.bands;
-    bo.method = o.method;
-    bo.weighting = o.weighting;
-    bo.references = o.references;
-    bo.time_span = "the whole record";
-    a.bands = output::compute_band_table(signals, fs, bo);
-    if (a.bands.bands.bands.empty())
-      a.notes.push_back(fmt::format("the record ({} s) is too short for any band between 2/T and fs/2",
-                                    a.bands.duration_s));
-
-    // Overall levels and Fast histories.
-    const double tau = signal::time_constant(signal::TimeWeighting::fast);
-    const double interval = o.level_interval_s > 1.0 / fs ? o.level_interval_s : 0.0;
-    for (std::size_t i = 0; i < chosen.size(); ++i) {
-      const auto& x = a.input.columns[i];
-      SignalLevels l;
-      l.name = a.input.names[i];
-      l.quantity = a.quantities[i];
-      l.reference = o.references.of(l.quantity);
-      const double ms = signal::mean_square(x);
-      l.rms = std::sqrt(ms);
-      const std::vector<double> xw = signal::apply_weighting(x, fs, o.weighting);
-      l.leq_db = signal::level_db(signal::mean_square(xw), l.reference);
-      l.lfmax_db = signal::max_time_weighted_level(xw, fs, tau, l.reference);
-      if (l.quantity == signal::Quantity::pressure) {
-        l.laeq_db = signal::laeq_db(x, fs, l.reference);
-        l.lafmax_db = signal::lafmax_db(x, fs, l.reference);
-      }
-      a.levels.push_back(l);
-      auto h = signal::time_weighted_level(xw, fs, tau, l.reference, interval);
-      for (auto& t : h.time) t += a.input.t0;
-      a.fast.push_back(std::move(h));
-    }
-
+    compute_bands(a, o);
+    compute_levels(a, o);
     if (o.lowpass_Hz > 0)
       for (const auto& x : a.input.columns)
         a.lowpassed.push_back(signal::lowpass_zero_phase(x, fs, o.lowpass_Hz, o.lowpass_order));
-
-    if (o.wavelet) {
-      if (n > kMaxWaveletSamples)
-        fail(path, fmt::format("--wavelet handles records of at most {} samples; this one has {}: cut the record "
-                               "or pick a part of it", kMaxWaveletSamples, n), "--wavelet");
-      signal::WaveletOptions wo;
-      wo.f_lo = a.bands.f_lo;
-      wo.f_hi = 0.4 * fs;
-      if (o.lowpass_Hz > 0) wo.f_hi = std::min(wo.f_hi, o.lowpass_Hz);
-      wo.scales = o.wavelet_scales;
-      if (!(wo.f_hi > wo.f_lo)) fail(path, "the record is too short for a wavelet map (2/T is above 0.4 fs)", "--wavelet");
-      for (const auto& x : a.input.columns) a.wavelets.push_back(signal::morlet_wavelet_power(x, fs, wo));
-    }
+    if (o.wavelet) compute_wavelets(a, o, path);
   } catch (const InputError& e) {
     // Problems found by the signal library (a cut-off above fs/2, ...): name the file.
     auto ds = e.diagnostics();

@@ -55,6 +55,97 @@ void put32(std::string& s, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) s += static_cast<char>((v >> (8 * i)) & 0xFF);
 }
 
+// What read_wav takes from the chunks of a file: the 'fmt ' fields and where the samples are.
+struct WavLayout {
+  std::uint16_t tag = 0, channels = 0, block_align = 0, bits = 0;
+  std::uint32_t rate = 0;
+  bool have_fmt = false;
+  const unsigned char* data = nullptr;
+  std::size_t data_size = 0;
+};
+
+// The fields of a 'fmt ' chunk of `size` bytes at f.
+void read_fmt_chunk(const std::string& path, const unsigned char* f, std::uint32_t size, WavLayout& l) {
+  l.tag = u16(f);
+  l.channels = u16(f + 2);
+  l.rate = u32(f + 4);
+  l.block_align = u16(f + 12);
+  l.bits = u16(f + 14);
+  if (l.tag == kExtensible) {
+    if (size < 40) fail(path, "the WAVE_FORMAT_EXTENSIBLE 'fmt ' chunk is truncated");
+    l.tag = u16(f + 24);  // first two bytes of the sub-format GUID
+  }
+  l.have_fmt = true;
+}
+
+// Walks the RIFF chunks after the 12-byte header.
+WavLayout scan_chunks(const std::string& path, const std::vector<unsigned char>& bytes) {
+  WavLayout l;
+  std::size_t pos = 12;
+  while (pos + 8 <= bytes.size()) {
+    const unsigned char* chunk = bytes.data() + pos;
+    const std::uint32_t size = u32(chunk + 4);
+    const std::size_t body = pos + 8;
+    const std::size_t available = bytes.size() - body;
+    if (std::memcmp(chunk, "fmt ", 4) == 0) {
+      if (size < 16 || size > available) fail(path, "the WAV 'fmt ' chunk is truncated");
+      read_fmt_chunk(path, bytes.data() + body, size, l);
+    } else if (std::memcmp(chunk, "data", 4) == 0) {
+      l.data = bytes.data() + body;
+      // A streamed file may carry a size of 0 or 0xFFFFFFFF: take what is there.
+      l.data_size = (size == 0 || size == 0xFFFFFFFFu || size > available) ? available : size;
+      if (size > available && size != 0xFFFFFFFFu)
+        fail(path, fmt::format("the WAV 'data' chunk is truncated: it declares {} bytes, the file holds {}", size,
+                               available));
+    }
+    if (size > available) break;
+    pos = body + size + (size & 1u);  // chunks are padded to even sizes
+  }
+  return l;
+}
+
+// Rejects missing chunks, unsupported formats and inconsistent headers.
+void check_layout(const std::string& path, const WavLayout& l) {
+  const auto tag = l.tag, bits = l.bits, channels = l.channels, block_align = l.block_align;
+  if (!l.have_fmt) fail(path, "the WAV file has no 'fmt ' chunk");
+  if (!l.data) fail(path, "the WAV file has no 'data' chunk");
+  if (tag != kPcm && tag != kFloat)
+    fail(path, fmt::format("unsupported WAV format ({}): railnoise reads PCM (16, 24, 32 bit) and IEEE float "
+                           "(32, 64 bit)", format_name(tag)));
+  if (tag == kPcm && bits != 16 && bits != 24 && bits != 32)
+    fail(path, fmt::format("unsupported WAV format: {}-bit PCM (railnoise reads 16, 24 and 32-bit PCM)", bits));
+  if (tag == kFloat && bits != 32 && bits != 64)
+    fail(path, fmt::format("unsupported WAV format: {}-bit float (railnoise reads 32 and 64-bit float)", bits));
+  if (channels == 0) fail(path, "the WAV file declares 0 channels");
+  if (l.rate == 0) fail(path, "the WAV file declares a sampling rate of 0 Hz");
+  const std::size_t bytes_per_sample = bits / 8u;
+  if (block_align != channels * bytes_per_sample)
+    fail(path, fmt::format("inconsistent WAV header: block align {} for {} channels of {} bits", block_align,
+                           channels, bits));
+}
+
+// One sample at p: PCM times scale (2^-(bits-1)), float as stored.
+double decode_sample(const unsigned char* p, std::uint16_t tag, std::uint16_t bits, double scale) {
+  double v = 0;
+  if (tag == kPcm) {
+    if (bits == 16) v = static_cast<std::int16_t>(u16(p));
+    else if (bits == 24) {
+      std::int32_t s = static_cast<std::int32_t>(p[0] | (p[1] << 8) | (p[2] << 16));
+      if (s & 0x800000) s -= 0x1000000;
+      v = s;
+    } else v = static_cast<std::int32_t>(u32(p));
+    v *= scale;
+  } else if (bits == 32) {
+    float f;
+    std::uint32_t raw = u32(p);
+    std::memcpy(&f, &raw, 4);
+    v = f;
+  } else {
+    std::uint64_t raw = static_cast<std::uint64_t>(u32(p)) | (static_cast<std::uint64_t>(u32(p + 4)) << 32);
+    std::memcpy(&v, &raw, 8);
+  }
+  return v;
+}
 }  // namespace
 
 bool looks_like_wav(const std::string& path) {
@@ -71,84 +162,20 @@ WavData read_wav(const std::string& path) {
     fail(path, "is not a WAV file (no RIFF/WAVE header)");
   WavData w;
   w.path = path;
-  std::uint16_t tag = 0, channels = 0, block_align = 0, bits = 0;
-  std::uint32_t rate = 0;
-  bool have_fmt = false;
-  const unsigned char* data = nullptr;
-  std::size_t data_size = 0;
-  std::size_t pos = 12;
-  while (pos + 8 <= bytes.size()) {
-    const unsigned char* chunk = bytes.data() + pos;
-    const std::uint32_t size = u32(chunk + 4);
-    const std::size_t body = pos + 8;
-    const std::size_t available = bytes.size() - body;
-    if (std::memcmp(chunk, "fmt ", 4) == 0) {
-      if (size < 16 || size > available) fail(path, "the WAV 'fmt ' chunk is truncated");
-      const unsigned char* f = bytes.data() + body;
-      tag = u16(f);
-      channels = u16(f + 2);
-      rate = u32(f + 4);
-      block_align = u16(f + 12);
-      bits = u16(f + 14);
-      if (tag == kExtensible) {
-        if (size < 40) fail(path, "the WAVE_FORMAT_EXTENSIBLE 'fmt ' chunk is truncated");
-        tag = u16(f + 24);  // first two bytes of the sub-format GUID
-      }
-      have_fmt = true;
-    } else if (std::memcmp(chunk, "data", 4) == 0) {
-      data = bytes.data() + body;
-      // A streamed file may carry a size of 0 or 0xFFFFFFFF: take what is there.
-      data_size = (size == 0 || size == 0xFFFFFFFFu || size > available) ? available : size;
-      if (size > available && size != 0xFFFFFFFFu)
-        fail(path, fmt::format("the WAV 'data' chunk is truncated: it declares {} bytes, the file holds {}", size,
-                               available));
-    }
-    if (size > available) break;
-    pos = body + size + (size & 1u);  // chunks are padded to even sizes
-  }
-  if (!have_fmt) fail(path, "the WAV file has no 'fmt ' chunk");
-  if (!data) fail(path, "the WAV file has no 'data' chunk");
-  if (tag != kPcm && tag != kFloat)
-    fail(path, fmt::format("unsupported WAV format ({}): railnoise reads PCM (16, 24, 32 bit) and IEEE float "
-                           "(32, 64 bit)", format_name(tag)));
-  if (tag == kPcm && bits != 16 && bits != 24 && bits != 32)
-    fail(path, fmt::format("unsupported WAV format: {}-bit PCM (railnoise reads 16, 24 and 32-bit PCM)", bits));
-  if (tag == kFloat && bits != 32 && bits != 64)
-    fail(path, fmt::format("unsupported WAV format: {}-bit float (railnoise reads 32 and 64-bit float)", bits));
-  if (channels == 0) fail(path, "the WAV file declares 0 channels");
-  if (rate == 0) fail(path, "the WAV file declares a sampling rate of 0 Hz");
+  const WavLayout l = scan_chunks(path, bytes);
+  check_layout(path, l);
+  const std::uint16_t tag = l.tag, channels = l.channels, block_align = l.block_align, bits = l.bits;
   const std::size_t bytes_per_sample = bits / 8u;
-  if (block_align != channels * bytes_per_sample)
-    fail(path, fmt::format("inconsistent WAV header: block align {} for {} channels of {} bits", block_align,
-                           channels, bits));
-  const std::size_t frames = data_size / block_align;
+  const std::size_t frames = l.data_size / block_align;
   if (frames == 0) fail(path, "the WAV file has no samples (empty 'data' chunk)");
-  w.sample_rate = rate;
+  w.sample_rate = l.rate;
   w.bits_per_sample = bits;
   w.is_float = tag == kFloat;
   w.channels.assign(channels, std::vector<double>(frames));
   const double scale = tag == kPcm ? std::ldexp(1.0, -(bits - 1)) : 1.0;
   for (std::size_t n = 0; n < frames; ++n)
     for (std::size_t c = 0; c < channels; ++c) {
-      const unsigned char* p = data + n * block_align + c * bytes_per_sample;
-      double v = 0;
-      if (tag == kPcm) {
-        if (bits == 16) v = static_cast<std::int16_t>(u16(p));
-        else if (bits == 24) {
-          std::int32_t s = static_cast<std::int32_t>(p[0] | (p[1] << 8) | (p[2] << 16));
-          if (s & 0x800000) s -= 0x1000000;
-          v = s;
-        } else v = static_cast<std::int32_t>(u32(p));
-        v *= scale;
-      } else if (bits == 32) {
-        float f;
-        std::uint32_t raw = u32(p);
-        std::memcpy(&f, &raw, 4);
-        v = f;
-      } else {
-        std::uint64_t raw = static_cast<std::uint64_t>(u32(p)) | (static_cast<std::uint64_t>(u32(p + 4)) << 32);
-        std::memcpy(&v, &raw, 8);
-      }
+      const double v = decode_sample(l.data + n * block_align + c * bytes_per_sample, tag, bits, scale);
       if (!std::isfinite(v))
         fail(path, fmt::format("sample {} of channel {} is not a finite number", n + 1, c + 1), fmt::format("{}", v));
       w.channels[c][n] = v;

@@ -297,170 +297,216 @@ std::string unknown_unit_message(std::string_view sym, std::string_view unit_tex
       sym);
 }
 
-std::optional<UnitExpression> parse_unit_expression(std::string_view u, std::string* error) {
-  auto fail = [&](std::string msg) -> std::optional<UnitExpression> {
-    if (error) *error = std::move(msg);
-    return std::nullopt;
-  };
+// An error message of a unit-parsing step; empty when the step succeeded.
+using ParseError = std::optional<std::string>;
 
+// State of the left-to-right scan of a unit expression.
+struct UnitScan {
+  std::string_view u;  // the unit text
+  std::size_t i = 0;   // byte offset of the next token
   UnitExpression expr;
   bool in_denominator = false;
   bool factor_after_slash = false;
   bool unity_numerator = false;
-  std::size_t i = 0;
+};
+
+// '/': everything after it is in the denominator; only one is allowed.
+ParseError scan_slash(UnitScan& s) {
+  if (s.in_denominator)
+    return fmt::format(
+        "the unit \"{}\" has more than one '/'; write one '/' and put everything that divides "
+        "after it, e.g. \"kg/m^3\" or \"N s/m\"",
+        s.u);
+  s.in_denominator = true;
+  ++s.i;
+  return std::nullopt;
+}
+
+// A number inside the unit: only the unity numerator of "1/m" is accepted.
+ParseError scan_number(UnitScan& s) {
+  const std::string_view u = s.u;
   const std::size_t n = u.size();
-
-  while (i < n) {
-    if (const std::size_t sep = separator_length(u, i); sep > 0) {
-      i += sep;
-      continue;
-    }
-    const char c = u[i];
-    if (c == '/') {
-      if (in_denominator)
-        return fail(fmt::format(
-            "the unit \"{}\" has more than one '/'; write one '/' and put everything that divides "
-            "after it, e.g. \"kg/m^3\" or \"N s/m\"",
-            u));
-      in_denominator = true;
-      ++i;
-      continue;
-    }
-    if (is_digit(c) || (c == '.' && i + 1 < n && is_digit(u[i + 1]))) {
-      std::size_t j = i;
-      while (j < n && (is_digit(u[j]) || u[j] == '.')) ++j;
-      const std::string_view num = u.substr(i, j - i);
-      // "1/m": a unity numerator.
-      std::size_t k = j;
-      while (k < n && separator_length(u, k) > 0) k += separator_length(u, k);
-      if (num == "1" && !in_denominator && expr.factors.empty() && !unity_numerator && k < n &&
-          u[k] == '/') {
-        unity_numerator = true;
-        i = j;
-        continue;
-      }
-      return fail(fmt::format(
-          "unexpected number \"{}\" in the unit \"{}\"; write the value as one number followed by "
-          "its unit, e.g. \"1300 MN/m\"",
-          num, u));
-    }
-    if (c == ',' && i + 1 < n && is_digit(u[i + 1]))
-      return fail("unexpected ',' after the number; use '.' as the decimal separator, e.g. \"2.5 mm\"");
-    if (c == '(' || c == ')')
-      return fail(fmt::format(
-          "parentheses are not supported in the unit \"{}\"; everything after the '/' is in the "
-          "denominator, e.g. \"N s/m\" or \"kg/m^3\"",
-          u));
-
-    // A unit symbol: a run of letters (and micro signs), or one of '%', the degree sign.
-    Factor f;
-    f.pos = i;
-    std::size_t j = i;
-    if (c == '%') {
-      j = i + 1;
-    } else if (starts_with_at(u, i, "\u00B0")) {
-      j = i + 2;
-    } else {
-      while (j < n) {
-        const std::size_t len = symbol_char_length(u, j);
-        if (len == 0) break;
-        j += len;
-      }
-    }
-    if (j == i) {
-      // Report the whole UTF-8 character, not a broken byte.
-      std::size_t len = 1;
-      const auto lead = static_cast<unsigned char>(c);
-      if (lead >= 0xF0) len = 4;
-      else if (lead >= 0xE0) len = 3;
-      else if (lead >= 0xC0) len = 2;
-      return fail(fmt::format(
-          "unexpected character '{}' in the unit \"{}\"; separate units by a space, '*' or "
-          "'\u00B7' and write powers with '^', e.g. \"N s/m\" or \"kg/m^3\"",
-          u.substr(i, std::min(len, n - i)), u));
-    }
-    f.symbol = std::string(u.substr(i, j - i));
-    const auto resolved = resolve_symbol(f.symbol);
-    if (!resolved) return fail(unknown_unit_message(f.symbol, u, f.pos));
-    f.unit = *resolved;
-
-    // Optional power: ^p (p whole or a multiple of 0.5, optionally signed or in parentheses),
-    // superscripts (m², s⁻¹) or plain digits (m3).
-    if (j < n && u[j] == '^') {
-      std::size_t k = j + 1;
-      const bool paren = k < n && u[k] == '(';
-      if (paren) ++k;
-      bool negative = false;
-      if (k < n && u[k] == '+') {
-        ++k;
-      } else if (k < n && minus_length(u, k) > 0) {
-        negative = true;
-        k += minus_length(u, k);
-      }
-      const std::size_t start = k;
-      while (k < n && (is_digit(u[k]) || u[k] == '.')) ++k;
-      const std::string digits(u.substr(start, k - start));
-      double p = 0.0;
-      const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), p);
-      if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size())
-        return fail(fmt::format(
-            "'^' after \"{}\" must be followed by a power, e.g. \"{}^2\" or \"{}^1.5\"", f.symbol,
-            f.symbol, f.symbol));
-      if (paren) {
-        if (k >= n || u[k] != ')')
-          return fail(fmt::format("missing ')' after the power of \"{}\"", f.symbol));
-        ++k;
-      }
-      if (negative) p = -p;
-      const double p2 = 2.0 * p;
-      if (std::abs(p2 - std::round(p2)) > 1e-9 || std::abs(p2) > 64)
-        return fail(fmt::format(
-            "the power {} of \"{}\" is not supported; powers must be whole or half numbers "
-            "(e.g. ^2, ^-1, ^1.5)",
-            digits, f.symbol));
-      f.power2 = static_cast<int>(std::lround(p2));
-      j = k;
-    } else if (j < n && (superscript_digit(u, j).first >= 0 || starts_with_at(u, j, "\u207B"))) {
-      std::size_t k = j;
-      bool negative = false;
-      if (starts_with_at(u, k, "\u207B")) {
-        negative = true;
-        k += 3;
-      }
-      int p = 0;
-      bool any = false;
-      while (k < n) {
-        const auto [d, len] = superscript_digit(u, k);
-        if (d < 0) break;
-        p = 10 * p + d;
-        any = true;
-        k += len;
-        if (p > 32) break;
-      }
-      if (!any) return fail(fmt::format("superscript minus after \"{}\" must be followed by a digit", f.symbol));
-      f.power2 = 2 * (negative ? -p : p);
-      j = k;
-    } else if (j < n && is_digit(u[j])) {
-      std::size_t k = j;
-      int p = 0;
-      while (k < n && is_digit(u[k]) && p <= 32) p = 10 * p + (u[k++] - '0');
-      if (k < n && u[k] == '.')
-        return fail(fmt::format("write fractional powers with '^', e.g. \"{}^1.5\"", f.symbol));
-      f.power2 = 2 * p;
-      j = k;
-    }
-    f.written = std::string(u.substr(i, j - i));
-    f.denominator = in_denominator;
-    if (in_denominator) factor_after_slash = true;
-    expr.factors.push_back(std::move(f));
-    i = j;
+  const std::size_t i = s.i;
+  std::size_t j = i;
+  while (j < n && (is_digit(u[j]) || u[j] == '.')) ++j;
+  const std::string_view num = u.substr(i, j - i);
+  // "1/m": a unity numerator.
+  std::size_t k = j;
+  while (k < n && separator_length(u, k) > 0) k += separator_length(u, k);
+  if (num == "1" && !s.in_denominator && s.expr.factors.empty() && !s.unity_numerator && k < n &&
+      u[k] == '/') {
+    s.unity_numerator = true;
+    s.i = j;
+    return std::nullopt;
   }
+  return fmt::format(
+      "unexpected number \"{}\" in the unit \"{}\"; write the value as one number followed by "
+      "its unit, e.g. \"1300 MN/m\"",
+      num, u);
+}
 
-  if (in_denominator && !factor_after_slash)
-    return fail(fmt::format("nothing after '/' in the unit \"{}\"", u));
-  if (unity_numerator && !in_denominator)
-    return fail(fmt::format("unexpected number \"1\" in the unit \"{}\"", u));
+// End of the unit symbol starting at i: a run of letters (and micro signs), or one of '%', the
+// degree sign. Returns i if there is no symbol there.
+std::size_t symbol_end(std::string_view u, std::size_t i) {
+  const std::size_t n = u.size();
+  if (u[i] == '%') return i + 1;
+  if (starts_with_at(u, i, "\u00B0")) return i + 2;
+  std::size_t j = i;
+  while (j < n) {
+    const std::size_t len = symbol_char_length(u, j);
+    if (len == 0) break;
+    j += len;
+  }
+  return j;
+}
 
+std::string unexpected_character_message(std::string_view u, std::size_t i) {
+  const std::size_t n = u.size();
+  // Report the whole UTF-8 character, not a broken byte.
+  std::size_t len = 1;
+  const auto lead = static_cast<unsigned char>(u[i]);
+  if (lead >= 0xF0) len = 4;
+  else if (lead >= 0xE0) len = 3;
+  else if (lead >= 0xC0) len = 2;
+  return fmt::format(
+      "unexpected character '{}' in the unit \"{}\"; separate units by a space, '*' or "
+      "'\u00B7' and write powers with '^', e.g. \"N s/m\" or \"kg/m^3\"",
+      u.substr(i, std::min(len, n - i)), u);
+}
+
+// Power written as ^p (p whole or a multiple of 0.5, optionally signed or in parentheses); j is
+// at the '^' and is moved past the power.
+ParseError parse_caret_power(std::string_view u, std::size_t& j, Factor& f) {
+  const std::size_t n = u.size();
+  std::size_t k = j + 1;
+  const bool paren = k < n && u[k] == '(';
+  if (paren) ++k;
+  bool negative = false;
+  if (k < n && u[k] == '+') {
+    ++k;
+  } else if (k < n && minus_length(u, k) > 0) {
+    negative = true;
+    k += minus_length(u, k);
+  }
+  const std::size_t start = k;
+  while (k < n && (is_digit(u[k]) || u[k] == '.')) ++k;
+  const std::string digits(u.substr(start, k - start));
+  double p = 0.0;
+  const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), p);
+  if (digits.empty() || ec != std::errc() || ptr != digits.data() + digits.size())
+    return fmt::format(
+        "'^' after \"{}\" must be followed by a power, e.g. \"{}^2\" or \"{}^1.5\"", f.symbol,
+        f.symbol, f.symbol);
+  if (paren) {
+    if (k >= n || u[k] != ')')
+      return fmt::format("missing ')' after the power of \"{}\"", f.symbol);
+    ++k;
+  }
+  if (negative) p = -p;
+  const double p2 = 2.0 * p;
+  if (std::abs(p2 - std::round(p2)) > 1e-9 || std::abs(p2) > 64)
+    return fmt::format(
+        "the power {} of \"{}\" is not supported; powers must be whole or half numbers "
+        "(e.g. ^2, ^-1, ^1.5)",
+        digits, f.symbol);
+  f.power2 = static_cast<int>(std::lround(p2));
+  j = k;
+  return std::nullopt;
+}
+
+// Power written in superscripts (m², s⁻¹); j is at the first superscript and is moved past them.
+ParseError parse_superscript_power(std::string_view u, std::size_t& j, Factor& f) {
+  const std::size_t n = u.size();
+  std::size_t k = j;
+  bool negative = false;
+  if (starts_with_at(u, k, "\u207B")) {
+    negative = true;
+    k += 3;
+  }
+  int p = 0;
+  bool any = false;
+  while (k < n) {
+    const auto [d, len] = superscript_digit(u, k);
+    if (d < 0) break;
+    p = 10 * p + d;
+    any = true;
+    k += len;
+    if (p > 32) break;
+  }
+  if (!any) return fmt::format("superscript minus after \"{}\" must be followed by a digit", f.symbol);
+  f.power2 = 2 * (negative ? -p : p);
+  j = k;
+  return std::nullopt;
+}
+
+// Power written as plain digits (m3); j is at the first digit and is moved past them.
+ParseError parse_digit_power(std::string_view u, std::size_t& j, Factor& f) {
+  const std::size_t n = u.size();
+  std::size_t k = j;
+  int p = 0;
+  while (k < n && is_digit(u[k]) && p <= 32) p = 10 * p + (u[k++] - '0');
+  if (k < n && u[k] == '.')
+    return fmt::format("write fractional powers with '^', e.g. \"{}^1.5\"", f.symbol);
+  f.power2 = 2 * p;
+  j = k;
+  return std::nullopt;
+}
+
+// Optional power after the symbol ending at j: ^p, superscripts (m², s⁻¹) or plain digits (m3).
+ParseError parse_power(std::string_view u, std::size_t& j, Factor& f) {
+  const std::size_t n = u.size();
+  if (j < n && u[j] == '^') return parse_caret_power(u, j, f);
+  if (j < n && (superscript_digit(u, j).first >= 0 || starts_with_at(u, j, "\u207B")))
+    return parse_superscript_power(u, j, f);
+  if (j < n && is_digit(u[j])) return parse_digit_power(u, j, f);
+  return std::nullopt;
+}
+
+// A unit symbol with its optional power, appended to the expression.
+ParseError scan_factor(UnitScan& s) {
+  const std::string_view u = s.u;
+  const std::size_t i = s.i;
+  Factor f;
+  f.pos = i;
+  std::size_t j = symbol_end(u, i);
+  if (j == i) return unexpected_character_message(u, i);
+  f.symbol = std::string(u.substr(i, j - i));
+  const auto resolved = resolve_symbol(f.symbol);
+  if (!resolved) return unknown_unit_message(f.symbol, u, f.pos);
+  f.unit = *resolved;
+  if (ParseError e = parse_power(u, j, f)) return e;
+  f.written = std::string(u.substr(i, j - i));
+  f.denominator = s.in_denominator;
+  if (s.in_denominator) s.factor_after_slash = true;
+  s.expr.factors.push_back(std::move(f));
+  s.i = j;
+  return std::nullopt;
+}
+
+// One token at s.i: a separator, '/', a number, or a unit symbol with its power.
+ParseError scan_token(UnitScan& s) {
+  const std::string_view u = s.u;
+  const std::size_t n = u.size();
+  const std::size_t i = s.i;
+  if (const std::size_t sep = separator_length(u, i); sep > 0) {
+    s.i += sep;
+    return std::nullopt;
+  }
+  const char c = u[i];
+  if (c == '/') return scan_slash(s);
+  if (is_digit(c) || (c == '.' && i + 1 < n && is_digit(u[i + 1]))) return scan_number(s);
+  if (c == ',' && i + 1 < n && is_digit(u[i + 1]))
+    return "unexpected ',' after the number; use '.' as the decimal separator, e.g. \"2.5 mm\"";
+  if (c == '(' || c == ')')
+    return fmt::format(
+        "parentheses are not supported in the unit \"{}\"; everything after the '/' is in the "
+        "denominator, e.g. \"N s/m\" or \"kg/m^3\"",
+        u);
+  return scan_factor(s);
+}
+
+// Dimension, scale and angularity of the whole expression from its factors.
+void combine_factors(UnitExpression& expr) {
   for (const Factor& f : expr.factors) {
     const int p2 = f.denominator ? -f.power2 : f.power2;
     expr.dimension = add(expr.dimension, power(f.unit.dimension, p2));
@@ -469,7 +515,26 @@ std::optional<UnitExpression> parse_unit_expression(std::string_view u, std::str
     expr.scale.den *= s.den;
     expr.angular = expr.angular || f.unit.angular;
   }
-  return expr;
+}
+
+std::optional<UnitExpression> parse_unit_expression(std::string_view u, std::string* error) {
+  auto fail = [&](std::string msg) -> std::optional<UnitExpression> {
+    if (error) *error = std::move(msg);
+    return std::nullopt;
+  };
+
+  UnitScan s;
+  s.u = u;
+  while (s.i < u.size())
+    if (ParseError e = scan_token(s)) return fail(std::move(*e));
+
+  if (s.in_denominator && !s.factor_after_slash)
+    return fail(fmt::format("nothing after '/' in the unit \"{}\"", u));
+  if (s.unity_numerator && !s.in_denominator)
+    return fail(fmt::format("unexpected number \"1\" in the unit \"{}\"", u));
+
+  combine_factors(s.expr);
+  return std::move(s.expr);
 }
 
 // ---- Number ----------------------------------------------------------------------------------

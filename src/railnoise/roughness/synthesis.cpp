@@ -21,18 +21,15 @@ constexpr double two_pi = 2 * std::numbers::pi;
 double draw_phase(std::mt19937_64& g) {
   return two_pi * static_cast<double>(g() >> 11) * 0x1.0p-53;
 }
-}  // namespace
 
-WavelengthRange wavelength_range(double speed, double f_min, double f_max) {
-  detail::require_positive(speed, "speed");
-  detail::require_positive(f_min, "f_min");
-  detail::require_positive(f_max, "f_max");
-  if (f_max < f_min)
-    detail::input_error("f_max", fmt::format("{} Hz", f_max), fmt::format("must be ≥ f_min = {} Hz", f_min));
-  return {speed / f_max, speed / f_min};
-}
+// Sampling of the profile.
+struct Grid {
+  double dx;      // sample step (m)
+  std::size_t n;  // number of samples
+};
 
-Profile synthesise(const Spectrum& spectrum, const SynthesisOptions& o) {
+// Checks the wavelength range, length, step and start of the options; returns the sampling.
+Grid checked_grid(const SynthesisOptions& o) {
   const double lmin = o.range.lambda_min, lmax = o.range.lambda_max;
   if (!std::isfinite(lmin) || !(lmin > 0))
     detail::input_error("range.lambda_min", fmt::format("{} m", lmin), "a wavelength must be a finite number > 0 (m)");
@@ -51,34 +48,35 @@ Profile synthesise(const Spectrum& spectrum, const SynthesisOptions& o) {
   if (samples > 2e8)
     detail::input_error("length", fmt::format("{} m", o.length),
                         fmt::format("needs {:.3g} samples at dx = {} m; at most 2e8", samples, dx));
-  const auto n = static_cast<std::size_t>(samples);
-  const double wmin = two_pi / lmax, wmax = two_pi / lmin;
-  std::mt19937_64 rng(o.seed);
+  return {dx, static_cast<std::size_t>(samples)};
+}
 
-  Profile p;
-  p.x.resize(n);
-  for (std::size_t j = 0; j < n; ++j) p.x[j] = o.x0 + static_cast<double>(j) * dx;
-  p.z.assign(n, 0.0);
-
-  if (o.method == SynthesisMethod::inverse_fft) {
-    const double dw = two_pi / (static_cast<double>(n) * dx);
-    std::vector<signal::Complex> X(n / 2 + 1, 0.0);
-    const auto k_lo = static_cast<std::size_t>(std::max(1.0, std::floor(wmin / dw + 0.5)));
-    const auto k_hi = std::min(static_cast<std::size_t>(std::floor(wmax / dw + 0.5)), (n - 1) / 2);
-    for (std::size_t k = k_lo; k <= k_hi; ++k) {
-      const double lo = std::max(wmin, (static_cast<double>(k) - 0.5) * dw);
-      const double hi = std::min(wmax, (static_cast<double>(k) + 0.5) * dw);
-      const double phi = draw_phase(rng);
-      if (hi <= lo) continue;
-      const double a = std::sqrt(2 * spectrum.integral(lo, hi));
-      // Phase referred to x = 0, so that z(x) = Σ a cos(Ω x + φ) whatever x0 is.
-      X[k] = std::polar(0.5 * static_cast<double>(n) * a, phi + static_cast<double>(k) * dw * o.x0);
-    }
-    auto z = signal::inverse_real_fft(X, n);
-    p.z = std::move(z);
-    return p;
+// Inverse FFT: one component per FFT bin in [wmin, wmax], with the power of the bin.
+std::vector<double> inverse_fft_heights(const Spectrum& spectrum, const SynthesisOptions& o, double wmin,
+                                        double wmax, Grid grid, std::mt19937_64& rng) {
+  const double dx = grid.dx;
+  const std::size_t n = grid.n;
+  const double dw = two_pi / (static_cast<double>(n) * dx);
+  std::vector<signal::Complex> X(n / 2 + 1, 0.0);
+  const auto k_lo = static_cast<std::size_t>(std::max(1.0, std::floor(wmin / dw + 0.5)));
+  const auto k_hi = std::min(static_cast<std::size_t>(std::floor(wmax / dw + 0.5)), (n - 1) / 2);
+  for (std::size_t k = k_lo; k <= k_hi; ++k) {
+    const double lo = std::max(wmin, (static_cast<double>(k) - 0.5) * dw);
+    const double hi = std::min(wmax, (static_cast<double>(k) + 0.5) * dw);
+    const double phi = draw_phase(rng);
+    if (hi <= lo) continue;
+    const double a = std::sqrt(2 * spectrum.integral(lo, hi));
+    // Phase referred to x = 0, so that z(x) = Σ a cos(Ω x + φ) whatever x0 is.
+    X[k] = std::polar(0.5 * static_cast<double>(n) * a, phi + static_cast<double>(k) * dw * o.x0);
   }
+  return signal::inverse_real_fft(X, n);
+}
 
+// Harmonic: components_per_band log-spaced cosines per one-third octave of [wmin, wmax], each
+// with the power of its sub-band, summed into p.z at the positions p.x.
+void add_cosine_components(const Spectrum& spectrum, const SynthesisOptions& o, double wmin, double wmax,
+                           double dx, std::mt19937_64& rng, Profile& p) {
+  const std::size_t n = p.x.size();
   if (o.components_per_band < 1)
     detail::input_error("components_per_band", std::to_string(o.components_per_band), "must be ≥ 1");
   const double decades = std::log10(wmax / wmin);
@@ -112,6 +110,36 @@ Profile synthesise(const Spectrum& spectrum, const SynthesisOptions& o) {
     }
     p.z[j] = zj;
   }
+}
+}  // namespace
+
+WavelengthRange wavelength_range(double speed, double f_min, double f_max) {
+  detail::require_positive(speed, "speed");
+  detail::require_positive(f_min, "f_min");
+  detail::require_positive(f_max, "f_max");
+  if (f_max < f_min)
+    detail::input_error("f_max", fmt::format("{} Hz", f_max), fmt::format("must be ≥ f_min = {} Hz", f_min));
+  return {speed / f_max, speed / f_min};
+}
+
+Profile synthesise(const Spectrum& spectrum, const SynthesisOptions& o) {
+  const Grid grid = checked_grid(o);
+  const double dx = grid.dx;
+  const std::size_t n = grid.n;
+  const double wmin = two_pi / o.range.lambda_max, wmax = two_pi / o.range.lambda_min;
+  std::mt19937_64 rng(o.seed);
+
+  Profile p;
+  p.x.resize(n);
+  for (std::size_t j = 0; j < n; ++j) p.x[j] = o.x0 + static_cast<double>(j) * dx;
+  p.z.assign(n, 0.0);
+
+  if (o.method == SynthesisMethod::inverse_fft) {
+    auto z = inverse_fft_heights(spectrum, o, wmin, wmax, grid, rng);
+    p.z = std::move(z);
+    return p;
+  }
+  add_cosine_components(spectrum, o, wmin, wmax, dx, rng, p);
   return p;
 }
 

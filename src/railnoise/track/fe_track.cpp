@@ -40,6 +40,13 @@ BeamElementProperties rail_beam(const RailSection& s) {
                                s.density_kg_per_m3 * s.second_moment_m4};
 }
 
+// Spring (or dashpot) k between degrees of freedom i and j (add() fills both A(i, j) and A(j, i)).
+void add_spring(SymmetricBandMatrix& A, int i, int j, double k) {
+  A.add(i, i, k);
+  A.add(j, j, k);
+  A.add(i, j, -k);
+}
+
 }  // namespace
 
 FeTrack::FeTrack(TrackLayout layout) : layout_(std::move(layout)) {
@@ -57,6 +64,14 @@ bool FeTrack::at_gap_edge(int node) const {
 }
 
 void FeTrack::build_mesh() {
+  mesh_rail();
+  if (layout_.fishplate) mesh_fishplate();
+  if (layout_.slab) mesh_slab();
+  number_dofs();
+}
+
+// Rail nodes, piece by piece, with nodes at the supports and at the fishplate's ends and bolts.
+void FeTrack::mesh_rail() {
   const double h = layout_.max_element_length_m;
   std::vector<double> fish_points;
   if (layout_.fishplate) {
@@ -64,8 +79,6 @@ void FeTrack::build_mesh() {
     fish_points.push_back(layout_.fishplate->x_begin_m);
     fish_points.push_back(layout_.fishplate->x_end_m);
   }
-
-  // Rail nodes, piece by piece.
   for (std::size_t p = 0; p < layout_.rail_pieces.size(); ++p) {
     const auto [a, b] = layout_.rail_pieces[p];
     std::vector<double> mandatory = fish_points;
@@ -81,32 +94,36 @@ void FeTrack::build_mesh() {
                                        TimoshenkoElement(rail_beam(layout_.rail),
                                                          rail_node_x_[i + 1] - rail_node_x_[i])});
   }
-  if (layout_.fishplate) {
-    // Fishplate nodes at the rail nodes it covers (the rail mesh has nodes at its ends and bolts),
-    // except the rail ends at a gap: one fishplate element spans the gap.
-    const auto& f = *layout_.fishplate;
-    for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
-      const double x = rail_node_x_[i];
-      if (x < f.x_begin_m - kTol || x > f.x_end_m + kTol) continue;
-      if (!at_gap_edge(i)) fish_node_x_.push_back(x);
-    }
-    for (int i = 0; i + 1 < static_cast<int>(fish_node_x_.size()); ++i)
-      fish_elements_.push_back(Element{i, i + 1, fish_node_x_[i], fish_node_x_[i + 1],
-                                       TimoshenkoElement(f.beam, fish_node_x_[i + 1] - fish_node_x_[i])});
-  }
+}
 
-  if (layout_.slab) {
-    // Slab nodes at the rail nodes, except the rail ends at a gap (the slab runs under the gap).
-    for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
-      const double x = rail_node_x_[i];
-      if (!at_gap_edge(i)) slab_node_x_.push_back(x);
-    }
-    for (int i = 0; i + 1 < static_cast<int>(slab_node_x_.size()); ++i)
-      slab_elements_.push_back(Element{i, i + 1, slab_node_x_[i], slab_node_x_[i + 1],
-                                       TimoshenkoElement(layout_.slab->beam, slab_node_x_[i + 1] - slab_node_x_[i])});
+// Fishplate nodes at the rail nodes it covers (the rail mesh has nodes at its ends and bolts),
+// except the rail ends at a gap: one fishplate element spans the gap.
+void FeTrack::mesh_fishplate() {
+  const auto& f = *layout_.fishplate;
+  for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
+    const double x = rail_node_x_[i];
+    if (x < f.x_begin_m - kTol || x > f.x_end_m + kTol) continue;
+    if (!at_gap_edge(i)) fish_node_x_.push_back(x);
   }
+  for (int i = 0; i + 1 < static_cast<int>(fish_node_x_.size()); ++i)
+    fish_elements_.push_back(Element{i, i + 1, fish_node_x_[i], fish_node_x_[i + 1],
+                                     TimoshenkoElement(f.beam, fish_node_x_[i + 1] - fish_node_x_[i])});
+}
 
-  // Number the degrees of freedom along x so that the matrices are banded.
+// Slab nodes at the rail nodes, except the rail ends at a gap (the slab runs under the gap).
+void FeTrack::mesh_slab() {
+  for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i) {
+    const double x = rail_node_x_[i];
+    if (!at_gap_edge(i)) slab_node_x_.push_back(x);
+  }
+  for (int i = 0; i + 1 < static_cast<int>(slab_node_x_.size()); ++i)
+    slab_elements_.push_back(
+        Element{i, i + 1, slab_node_x_[i], slab_node_x_[i + 1],
+                TimoshenkoElement(layout_.slab->beam, slab_node_x_[i + 1] - slab_node_x_[i])});
+}
+
+// Number the degrees of freedom along x so that the matrices are banded.
+void FeTrack::number_dofs() {
   struct Owner {
     double x;
     int kind;  // 0 rail node, 1 sleeper, 2 fishplate node, 3 slab node
@@ -151,31 +168,48 @@ void FeTrack::build_mesh() {
         if (std::abs(slab_node_x_[i] - layout_.supports[s].x_m) < kTol) sleeper_dofs_[s] = slab_w_dof_[i];
 }
 
-void FeTrack::assemble() {
-  // Rail node at x on the rail piece containing it.
-  auto rail_node_at = [&](double x, const char* what) {
-    for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i)
-      if (std::abs(rail_node_x_[i] - x) < kTol) return i;
-    throw InputError(Diagnostic{"", 0, 0, "", fmt::format("{:.4f} m", x),
-                                fmt::format("{} is not on a rail (it lies in a joint gap or beyond "
-                                            "the track ends)", what)});
-  };
-  auto fish_node_at = [&](double x) {
-    for (int i = 0; i < static_cast<int>(fish_node_x_.size()); ++i)
-      if (std::abs(fish_node_x_[i] - x) < kTol) return i;
-    RAILNOISE_ASSERT(false, "bolt without fishplate node");
-    return -1;
-  };
+// Rail node at x on the rail piece containing it.
+int FeTrack::rail_node_at(double x, const char* what) const {
+  for (int i = 0; i < static_cast<int>(rail_node_x_.size()); ++i)
+    if (std::abs(rail_node_x_[i] - x) < kTol) return i;
+  throw InputError(Diagnostic{"", 0, 0, "", fmt::format("{:.4f} m", x),
+                              fmt::format("{} is not on a rail (it lies in a joint gap or beyond "
+                                          "the track ends)", what)});
+}
 
+int FeTrack::fish_node_at(double x) const {
+  for (int i = 0; i < static_cast<int>(fish_node_x_.size()); ++i)
+    if (std::abs(fish_node_x_[i] - x) < kTol) return i;
+  RAILNOISE_ASSERT(false, "bolt without fishplate node");
+  return -1;
+}
+
+void FeTrack::assemble() {
   std::vector<int> support_node(layout_.supports.size());
   for (std::size_t s = 0; s < layout_.supports.size(); ++s)
     support_node[s] = rail_node_at(layout_.supports[s].x_m,
                                    fmt::format("sleeper {}", layout_.supports[s].sleeper_index).c_str());
   std::vector<std::pair<int, int>> bolts;  // (rail node, fishplate node)
   if (layout_.fishplate)
-    for (double xb : layout_.fishplate->bolt_x_m) bolts.emplace_back(rail_node_at(xb, "a fishplate bolt"), fish_node_at(xb));
+    for (double xb : layout_.fishplate->bolt_x_m)
+      bolts.emplace_back(rail_node_at(xb, "a fishplate bolt"), fish_node_at(xb));
 
-  // Half-bandwidth from every coupling.
+  compute_half_bandwidth(support_node, bolts);
+  K_ = SymmetricBandMatrix(n_dof_, kd_);
+  K_rail_ = SymmetricBandMatrix(n_dof_, kd_);
+  M_ = SymmetricBandMatrix(n_dof_, kd_);
+  C_ = SymmetricBandMatrix(n_dof_, kd_);
+  f_gravity_.assign(n_dof_, 0.0);
+
+  assemble_beams();
+  assemble_supports(support_node, bolts);
+  if (layout_.absorbing_length_m > 0) assemble_absorbing_ends();
+  if (layout_.fishplate && layout_.fishplate->interface_stiffness_N_per_m2 > 0) assemble_fishing_surfaces();
+}
+
+// Half-bandwidth from every coupling.
+void FeTrack::compute_half_bandwidth(const std::vector<int>& support_node,
+                                     const std::vector<std::pair<int, int>>& bolts) {
   kd_ = 0;
   auto widen = [&](std::initializer_list<int> ds) {
     const auto [lo, hi] = std::minmax(ds);
@@ -196,30 +230,29 @@ void FeTrack::assemble() {
       const RailPoint fp = fishplate_point(x);
       widen({rail_w_dof_[i], fp.dofs[0], fp.dofs[1], fp.dofs[2], fp.dofs[3]});
     }
+}
 
-  K_ = SymmetricBandMatrix(n_dof_, kd_);
-  K_rail_ = SymmetricBandMatrix(n_dof_, kd_);
-  M_ = SymmetricBandMatrix(n_dof_, kd_);
-  C_ = SymmetricBandMatrix(n_dof_, kd_);
-  f_gravity_.assign(n_dof_, 0.0);
+// Stiffness, mass and gravity load of one beam element (K_rail_ too for a rail element).
+// SymmetricBandMatrix stores each symmetric pair once: add_beam visits the lower triangle only.
+void FeTrack::add_beam(const Element& e, const std::vector<int>& wd, const std::vector<int>& td, double rhoA,
+                       bool rail) {
   const double g = layout_.gravity_m_per_s2;
-
-  auto add_beam = [&](const Element& e, const std::vector<int>& wd, const std::vector<int>& td,
-                      double rhoA, bool rail) {
-    const std::array<int, 4> d = {wd[e.node1], td[e.node1], wd[e.node2], td[e.node2]};
-    const Eigen::Matrix4d k = e.beam.stiffness();
-    const Eigen::Matrix4d m = layout_.lumped_mass ? e.beam.lumped_mass() : e.beam.consistent_mass();
-    const Eigen::Vector4d q = e.beam.uniform_load() * rhoA * g;
-    for (int i = 0; i < 4; ++i) {
-      f_gravity_[d[i]] += q(i);
-      for (int j = 0; j <= i; ++j) {
-        K_.add(d[i], d[j], k(i, j));
-        if (rail) K_rail_.add(d[i], d[j], k(i, j));
-        if (m(i, j) != 0.0) M_.add(d[i], d[j], m(i, j));
-      }
+  const std::array<int, 4> d = {wd[e.node1], td[e.node1], wd[e.node2], td[e.node2]};
+  const Eigen::Matrix4d k = e.beam.stiffness();
+  const Eigen::Matrix4d m = layout_.lumped_mass ? e.beam.lumped_mass() : e.beam.consistent_mass();
+  const Eigen::Vector4d q = e.beam.uniform_load() * rhoA * g;
+  for (int i = 0; i < 4; ++i) {
+    f_gravity_[d[i]] += q(i);
+    for (int j = 0; j <= i; ++j) {
+      K_.add(d[i], d[j], k(i, j));
+      if (rail) K_rail_.add(d[i], d[j], k(i, j));
+      if (m(i, j) != 0.0) M_.add(d[i], d[j], m(i, j));
     }
-  };
-  // SymmetricBandMatrix stores each symmetric pair once: add_beam visits the lower triangle only.
+  }
+}
+
+// Rail, fishplate and slab elements, and the slab's resilient layer.
+void FeTrack::assemble_beams() {
   for (const auto& e : rail_elements_) add_beam(e, rail_w_dof_, rail_t_dof_, layout_.rail.mass_per_length(), true);
   if (layout_.fishplate)
     for (const auto& e : fish_elements_)
@@ -235,61 +268,65 @@ void FeTrack::assemble() {
       C_.add(slab_w_dof_[i], slab_w_dof_[i], layout_.slab->layer_damping_N_s_per_m2 * l);
     }
   }
+}
 
-  auto spring = [&](SymmetricBandMatrix& A, int i, int j, double k) {
-    A.add(i, i, k);
-    A.add(j, j, k);
-    A.add(i, j, -k);
-  };
+// Pads (rail to sleeper or slab), sleepers on the ballast, and the fishplate bolts.
+void FeTrack::assemble_supports(const std::vector<int>& support_node,
+                                const std::vector<std::pair<int, int>>& bolts) {
+  const double g = layout_.gravity_m_per_s2;
   for (std::size_t s = 0; s < layout_.supports.size(); ++s) {
     const auto& sp = layout_.supports[s];
     const int r = rail_w_dof_[support_node[s]], sl = sleeper_dofs_[s];
-    spring(K_, r, sl, sp.pad_stiffness_N_per_m);
-    spring(C_, r, sl, sp.pad_damping_N_s_per_m);
+    add_spring(K_, r, sl, sp.pad_stiffness_N_per_m);
+    add_spring(C_, r, sl, sp.pad_damping_N_s_per_m);
     if (layout_.slab) continue;  // the pad ends on the slab
     K_.add(sl, sl, sp.ballast_stiffness_N_per_m);
     C_.add(sl, sl, sp.ballast_damping_N_s_per_m);
     M_.add(sl, sl, sp.sleeper_mass_kg);
     f_gravity_[sl] += sp.sleeper_mass_kg * g;
   }
-  for (auto [r, f] : bolts) spring(K_, rail_w_dof_[r], fish_w_dof_[f], layout_.fishplate->bolt_stiffness_N_per_m);
-  if (layout_.absorbing_length_m > 0) {
-    // Graded dashpots to the ground near the outer ends, lumped with tributary lengths.
-    const double La = layout_.absorbing_length_m, x0 = x_min(), x1 = x_max();
-    const int nn = static_cast<int>(rail_node_x_.size());
-    for (int i = 0; i < nn; ++i) {
-      const double x = rail_node_x_[i];
-      const double depth = std::max(La - (x - x0), La - (x1 - x)) / La;  // 1 at an end
-      if (depth <= 0) continue;
-      const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i];
-      const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i];
-      const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
-      C_.add(rail_w_dof_[i], rail_w_dof_[i], layout_.absorbing_damping_N_s_per_m2 * depth * depth * l);
-    }
+  for (auto [r, f] : bolts) add_spring(K_, rail_w_dof_[r], fish_w_dof_[f], layout_.fishplate->bolt_stiffness_N_per_m);
+}
+
+// Graded dashpots to the ground near the outer ends, lumped with tributary lengths.
+void FeTrack::assemble_absorbing_ends() {
+  const double La = layout_.absorbing_length_m, x0 = x_min(), x1 = x_max();
+  const int nn = static_cast<int>(rail_node_x_.size());
+  for (int i = 0; i < nn; ++i) {
+    const double x = rail_node_x_[i];
+    const double depth = std::max(La - (x - x0), La - (x1 - x)) / La;  // 1 at an end
+    if (depth <= 0) continue;
+    const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i];
+    const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i];
+    const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
+    C_.add(rail_w_dof_[i], rail_w_dof_[i], layout_.absorbing_damping_N_s_per_m2 * depth * depth * l);
   }
-  if (layout_.fishplate && layout_.fishplate->interface_stiffness_N_per_m2 > 0) {
-    // Fishing surfaces: every rail node under the fishplate (the rail ends at the gap included) is
-    // tied to the fishplate at the same x, through the fishplate's shape functions, by a spring
-    // of the interface stiffness times the node's tributary length along its rail piece.
-    const double kf = layout_.fishplate->interface_stiffness_N_per_m2;
-    const auto& f = *layout_.fishplate;
-    const int nn = static_cast<int>(rail_node_x_.size());
-    for (int i = 0; i < nn; ++i) {
-      const double x = rail_node_x_[i];
-      if (x < f.x_begin_m - kTol || x > f.x_end_m + kTol) continue;
-      const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i] && rail_node_x_[i - 1] >= f.x_begin_m - kTol;
-      const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i] && rail_node_x_[i + 1] <= f.x_end_m + kTol;
-      const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
-      const RailPoint fp = fishplate_point(x);
-      std::array<std::pair<int, double>, 5> b = {std::pair{rail_w_dof_[i], 1.0}, std::pair{fp.dofs[0], -fp.shape(0)},
-                                                 std::pair{fp.dofs[1], -fp.shape(1)}, std::pair{fp.dofs[2], -fp.shape(2)},
-                                                 std::pair{fp.dofs[3], -fp.shape(3)}};
-      for (int p = 0; p < 5; ++p)
-        for (int q = 0; q <= p; ++q) {
-          const double v = kf * l * b[p].second * b[q].second;
-          if (v != 0.0 || p == q) K_.add(b[p].first, b[q].first, (b[p].first == b[q].first && p != q) ? 2 * v : v);
-        }
-    }
+}
+
+// Fishing surfaces: every rail node under the fishplate (the rail ends at the gap included) is
+// tied to the fishplate at the same x, through the fishplate's shape functions, by a spring
+// of the interface stiffness times the node's tributary length along its rail piece.
+void FeTrack::assemble_fishing_surfaces() {
+  const double kf = layout_.fishplate->interface_stiffness_N_per_m2;
+  const auto& f = *layout_.fishplate;
+  const int nn = static_cast<int>(rail_node_x_.size());
+  for (int i = 0; i < nn; ++i) {
+    const double x = rail_node_x_[i];
+    if (x < f.x_begin_m - kTol || x > f.x_end_m + kTol) continue;
+    const bool same_left = i > 0 && rail_node_piece_[i - 1] == rail_node_piece_[i] &&
+                           rail_node_x_[i - 1] >= f.x_begin_m - kTol;
+    const bool same_right = i + 1 < nn && rail_node_piece_[i + 1] == rail_node_piece_[i] &&
+                            rail_node_x_[i + 1] <= f.x_end_m + kTol;
+    const double l = 0.5 * ((same_left ? x - rail_node_x_[i - 1] : 0.0) + (same_right ? rail_node_x_[i + 1] - x : 0.0));
+    const RailPoint fp = fishplate_point(x);
+    std::array<std::pair<int, double>, 5> b = {std::pair{rail_w_dof_[i], 1.0}, std::pair{fp.dofs[0], -fp.shape(0)},
+                                               std::pair{fp.dofs[1], -fp.shape(1)}, std::pair{fp.dofs[2], -fp.shape(2)},
+                                               std::pair{fp.dofs[3], -fp.shape(3)}};
+    for (int p = 0; p < 5; ++p)
+      for (int q = 0; q <= p; ++q) {
+        const double v = kf * l * b[p].second * b[q].second;
+        if (v != 0.0 || p == q) K_.add(b[p].first, b[q].first, (b[p].first == b[q].first && p != q) ? 2 * v : v);
+      }
   }
 }
 

@@ -109,8 +109,20 @@ class FeTrack {
     TimoshenkoElement beam;
   };
   void build_mesh();
+  void mesh_rail();
+  void mesh_fishplate();
+  void mesh_slab();
+  void number_dofs();
   bool at_gap_edge(int rail_node) const;  // a rail end at a joint gap (not an outer track end)
   void assemble();
+  int rail_node_at(double x, const char* what) const;  // throws InputError naming `what` if none
+  int fish_node_at(double x) const;
+  void compute_half_bandwidth(const std::vector<int>& support_node, const std::vector<std::pair<int, int>>& bolts);
+  void add_beam(const Element& e, const std::vector<int>& wd, const std::vector<int>& td, double rhoA, bool rail);
+  void assemble_beams();
+  void assemble_supports(const std::vector<int>& support_node, const std::vector<std::pair<int, int>>& bolts);
+  void assemble_absorbing_ends();
+  void assemble_fishing_surfaces();
   static RailPoint point_in(const Element& e, int index, const std::vector<int>& w_dofs,
                             const std::vector<int>& t_dofs, double x);
 

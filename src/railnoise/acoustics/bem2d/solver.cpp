@@ -169,6 +169,109 @@ void check_ground(const Mesh& mesh, const Ground& g) {
   }
 }
 
+// Mesh, frequency, fluid and ground of a solver; throws InputError naming the bad one.
+void check_solver_inputs(const Mesh& mesh, double frequency, const SolverOptions& options) {
+  if (mesh.elements.size() < 3)
+    throw_input_error("bem2d.mesh", fmt::format("{} elements", mesh.elements.size()), "needs >= 3");
+  if (!(frequency > 0.0) || !std::isfinite(frequency)) {
+    throw_input_error("bem2d.frequency", fmt::format("{:g} Hz", frequency), "must be > 0");
+  }
+  if (!(options.fluid.density > 0.0) || !(options.fluid.sound_speed > 0.0)) {
+    throw_input_error("bem2d.fluid",
+                      fmt::format("rho = {:g}, c = {:g}", options.fluid.density, options.fluid.sound_speed),
+                      "density and sound speed must be > 0");
+  }
+  check_ground(mesh, options.ground);
+}
+
+// CHIEF points: the explicit ones (checked to lie inside the section), else automatic ones.
+std::vector<Point> chief_points_for(const Mesh& mesh, double k, const SolverOptions& options) {
+  if (options.chief_locations.empty()) return automatic_chief_points(mesh, k, options.chief_points);
+  Polygon outline;
+  for (const Element& e : mesh.elements) outline.push_back(e.a);
+  for (std::size_t c = 0; c < options.chief_locations.size(); ++c) {
+    const Point x = options.chief_locations[c];
+    if (!point_inside(outline, x)) {
+      throw_input_error(fmt::format("bem2d.chief_locations[{}]", c), fmt::format("({:g}, {:g})", x.y, x.z),
+           "CHIEF points must lie inside the section");
+    }
+  }
+  return options.chief_locations;
+}
+
+// What every row of the system needs: the elements, the wavenumber, the formulation and the
+// ground image.
+struct RowContext {
+  const std::vector<Element>& el;
+  double k;
+  bool bm;        // Burton–Miller
+  cdouble alpha;  // Burton–Miller coupling (0 otherwise)
+  double R;       // image coefficient of the ground (0: no ground)
+  double zg;      // ground height
+};
+
+// Entries (i, j) of A and B for the collocation point at the midpoint of element i.
+void boundary_entry(const RowContext& ctx, std::size_t i, std::size_t j, cdouble& a, cdouble& b) {
+  const double k = ctx.k, R = ctx.R, zg = ctx.zg;
+  const bool bm = ctx.bm;
+  const Element& ei = ctx.el[i];
+  const Point x = ei.mid, nx = ei.normal, tx = ei.tangent;
+  const Element& ej = ctx.el[j];
+  Integrals in;
+  if (i == j) {
+    in.L = self_single_layer(ej.length, k);
+  } else {
+    integrate_regular(x, nx, ej.a, ej.b, ej.normal, k, 0, in);
+  }
+  cdouble N = 0.0;
+  if (bm) {
+    N = k * k * dotp(nx, ej.normal) * in.L + tangential_grad(x, tx, ej.a, k) -
+        tangential_grad(x, tx, ej.b, k);
+  }
+  if (R != 0.0) {
+    const Point ia = mirror(ej.a, zg), ib = mirror(ej.b, zg), in_n = mirror_dir(ej.normal);
+    Integrals im;
+    integrate_regular(x, nx, ia, ib, in_n, k, 0, im);
+    in.L += R * im.L;
+    in.M += R * im.M;
+    in.Mt += R * im.Mt;
+    if (bm) {
+      // The mirrored element runs from ib to ia, so that its normal is (t_z, -t_y).
+      N += R * (k * k * dotp(nx, in_n) * im.L + tangential_grad(x, tx, ib, k) -
+                tangential_grad(x, tx, ia, k));
+    }
+  }
+  const double delta = i == j ? 1.0 : 0.0;
+  a = 0.5 * delta - in.M - ctx.alpha * N;
+  b = -(in.L + ctx.alpha * in.Mt + 0.5 * ctx.alpha * delta);
+}
+
+// CHIEF rows: sum_j M_j(x_c) p_j = sum_j L_j(x_c) q_j at the interior point x, in row `row`.
+void chief_row(const RowContext& ctx, Point x, Eigen::Index row, Eigen::MatrixXcd& A, Eigen::MatrixXcd& B) {
+  const double k = ctx.k, R = ctx.R, zg = ctx.zg;
+  for (std::size_t j = 0; j < ctx.el.size(); ++j) {
+    const Element& ej = ctx.el[j];
+    Integrals in;
+    integrate_regular(x, {0.0, 0.0}, ej.a, ej.b, ej.normal, k, 0, in);
+    if (R != 0.0) {
+      Integrals im;
+      integrate_regular(x, {0.0, 0.0}, mirror(ej.a, zg), mirror(ej.b, zg), mirror_dir(ej.normal), k, 0, im);
+      in.L += R * im.L;
+      in.M += R * im.M;
+    }
+    A(row, j) = in.M;
+    B(row, j) = in.L;
+  }
+}
+
+// Rows first, first + stride, ... of A p = B q: the boundary rows, then the CHIEF rows.
+void assemble_rows(const RowContext& ctx, const std::vector<Point>& chief, std::size_t first, std::size_t stride,
+                   Eigen::MatrixXcd& A, Eigen::MatrixXcd& B) {
+  const std::size_t n = ctx.el.size();
+  for (std::size_t i = first; i < n; i += stride)
+    for (std::size_t j = 0; j < n; ++j) boundary_entry(ctx, i, j, A(i, j), B(i, j));
+  for (std::size_t c = first; c < chief.size(); c += stride) chief_row(ctx, chief[c], n + c, A, B);
+}
 }  // namespace
 
 const char* motion_name(Motion m) { return m == Motion::vertical ? "vertical" : "lateral"; }
@@ -190,102 +293,27 @@ std::vector<cdouble> rigid_body_velocity(const Mesh& mesh, Motion motion) {
 
 Solver::Solver(Mesh mesh, double frequency, SolverOptions options)
     : mesh_(std::move(mesh)), frequency_(frequency), options_(options) {
-  if (mesh_.elements.size() < 3) throw_input_error("bem2d.mesh", fmt::format("{} elements", mesh_.elements.size()), "needs >= 3");
-  if (!(frequency > 0.0) || !std::isfinite(frequency)) {
-    throw_input_error("bem2d.frequency", fmt::format("{:g} Hz", frequency), "must be > 0");
-  }
-  if (!(options_.fluid.density > 0.0) || !(options_.fluid.sound_speed > 0.0)) {
-    throw_input_error("bem2d.fluid", fmt::format("rho = {:g}, c = {:g}", options_.fluid.density, options_.fluid.sound_speed),
-         "density and sound speed must be > 0");
-  }
-  check_ground(mesh_, options_.ground);
+  check_solver_inputs(mesh_, frequency, options_);
   k_ = 2.0 * kPi * frequency / options_.fluid.sound_speed;
   const double k = k_;
   const std::size_t n = mesh_.elements.size();
   const bool bm = options_.formulation == Formulation::burton_miller;
   const cdouble alpha = bm ? kI * options_.coupling / k : cdouble(0.0);
-  const double R = image_coefficient(options_.ground.type);
-  const double zg = options_.ground.z;
-  const auto& el = mesh_.elements;
+  const RowContext ctx{mesh_.elements, k, bm, alpha, image_coefficient(options_.ground.type), options_.ground.z};
 
-  if (options_.formulation == Formulation::chief) {
-    if (!options_.chief_locations.empty()) {
-      Polygon outline;
-      for (const Element& e : el) outline.push_back(e.a);
-      for (std::size_t c = 0; c < options_.chief_locations.size(); ++c) {
-        const Point x = options_.chief_locations[c];
-        if (!point_inside(outline, x)) {
-          throw_input_error(fmt::format("bem2d.chief_locations[{}]", c), fmt::format("({:g}, {:g})", x.y, x.z),
-               "CHIEF points must lie inside the section");
-        }
-      }
-      chief_ = options_.chief_locations;
-    } else {
-      chief_ = automatic_chief_points(mesh_, k, options_.chief_points);
-    }
-  }
+  if (options_.formulation == Formulation::chief) chief_ = chief_points_for(mesh_, k, options_);
   const std::size_t rows_total = n + chief_.size();
   Eigen::MatrixXcd A(rows_total, n);
   rhs_operator_.resize(rows_total, n);
-  auto rows = [&](std::size_t first, std::size_t stride) {
-    for (std::size_t i = first; i < n; i += stride) {
-      const Element& ei = el[i];
-      const Point x = ei.mid, nx = ei.normal, tx = ei.tangent;
-      for (std::size_t j = 0; j < n; ++j) {
-        const Element& ej = el[j];
-        Integrals in;
-        if (i == j) {
-          in.L = self_single_layer(ej.length, k);
-        } else {
-          integrate_regular(x, nx, ej.a, ej.b, ej.normal, k, 0, in);
-        }
-        cdouble N = 0.0;
-        if (bm) {
-          N = k * k * dotp(nx, ej.normal) * in.L + tangential_grad(x, tx, ej.a, k) -
-              tangential_grad(x, tx, ej.b, k);
-        }
-        if (R != 0.0) {
-          const Point ia = mirror(ej.a, zg), ib = mirror(ej.b, zg), in_n = mirror_dir(ej.normal);
-          Integrals im;
-          integrate_regular(x, nx, ia, ib, in_n, k, 0, im);
-          in.L += R * im.L;
-          in.M += R * im.M;
-          in.Mt += R * im.Mt;
-          if (bm) {
-            // The mirrored element runs from ib to ia, so that its normal is (t_z, -t_y).
-            N += R * (k * k * dotp(nx, in_n) * im.L + tangential_grad(x, tx, ib, k) -
-                      tangential_grad(x, tx, ia, k));
-          }
-        }
-        const double delta = i == j ? 1.0 : 0.0;
-        A(i, j) = 0.5 * delta - in.M - alpha * N;
-        rhs_operator_(i, j) = -(in.L + alpha * in.Mt + 0.5 * alpha * delta);
-      }
-    }
-    // CHIEF rows: sum_j M_j(x_c) p_j = sum_j L_j(x_c) q_j at the interior points.
-    for (std::size_t c = first; c < chief_.size(); c += stride) {
-      const Point x = chief_[c];
-      for (std::size_t j = 0; j < n; ++j) {
-        const Element& ej = el[j];
-        Integrals in;
-        integrate_regular(x, {0.0, 0.0}, ej.a, ej.b, ej.normal, k, 0, in);
-        if (R != 0.0) {
-          Integrals im;
-          integrate_regular(x, {0.0, 0.0}, mirror(ej.a, zg), mirror(ej.b, zg), mirror_dir(ej.normal), k, 0, im);
-          in.L += R * im.L;
-          in.M += R * im.M;
-        }
-        A(n + c, j) = in.M;
-        rhs_operator_(n + c, j) = in.L;
-      }
-    }
-  };
   const int threads = std::max(1, std::min<int>(options_.threads, static_cast<int>(n / 16) + 1));
   if (threads == 1) {
-    rows(0, 1);
+    assemble_rows(ctx, chief_, 0, 1, A, rhs_operator_);
   } else {
     std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(rows, static_cast<std::size_t>(t), static_cast<std::size_t>(threads));
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        assemble_rows(ctx, chief_, static_cast<std::size_t>(t), static_cast<std::size_t>(threads), A, rhs_operator_);
+      });
     for (auto& th : pool) th.join();
   }
   if (chief_.empty()) {
