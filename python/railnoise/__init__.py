@@ -99,9 +99,10 @@ class Case:
         self._overrides = overrides
 
     def set(self, **values):
-        """case.set(**{"run.speed": "120 km/h"}): several keys at once."""
-        for key, value in values.items():
-            self[key] = value
+        """case.set(**{"run.speed": "120 km/h"}): several keys at once (all or none)."""
+        overrides = self._overrides + [_override(k, v) for k, v in values.items()]
+        self._data = _core.read_case(self._text, self._file, overrides)  # InputError: unchanged
+        self._overrides = overrides
         return self
 
     def __getitem__(self, key):
@@ -228,9 +229,11 @@ class RunResult:
         self._core = core
 
     @classmethod
-    def from_stages(cls, model, solution, field=None, sound=None):
-        core_sound = sound._core if isinstance(sound, Sound) else sound
-        return cls(_core.RunResult(model, solution, field, core_sound))
+    def from_stages(cls, model, solution, field=None, sound=None, sound_without_defects=None):
+        """A result from the stages (to write it). The solution must come from this model."""
+        def core(s):
+            return s._core if isinstance(s, Sound) else s
+        return cls(_core.RunResult(model, solution, field, core(sound), core(sound_without_defects)))
 
     model = property(lambda self: self._core.model)
     solution = property(lambda self: self._core.solution)
@@ -293,7 +296,8 @@ def run(case, progress=None):
 
 
 class SpeedStudy:
-    """The levels of a case at each speed of run.speeds and the fits L = a + b V, L = a + k lg V."""
+    """The levels of a case at each speed of run.speeds and the fits L = a + b V, L = a + k lg V.
+    peak_contact_force_N: the first wheel's peak per speed (time domain; 0 in the frequency domain)."""
 
     def __init__(self, d):
         self.speeds_km_per_h = d["speeds_km_per_h"]
@@ -322,7 +326,7 @@ def analyze(path, weighting="Z", columns=None, quantity=None, bands="third-octav
     """Band levels, Leq, Fast levels of a measured CSV or WAV file, as `railnoise analyze`."""
     o = _core.AnalyzeOptions()
     o.weighting = weighting
-    o.columns = list(columns or [])
+    o.columns = [columns] if isinstance(columns, str) else list(columns or [])
     o.quantity = quantity or ""
     o.bands = bands
     o.method = method

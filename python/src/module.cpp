@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <memory>
 
 #include "railnoise/analysis/analyze.hpp"
@@ -149,7 +150,8 @@ void bind_model(py::module_& m) {
       .def_property(
           "hertz_constant", [](const pipeline::Model& x) { return x.interaction.hertz_constant; },
           [](pipeline::Model& x, double v) {
-            if (!(v > 0)) throw InputError(Diagnostic{"", 0, 0, "hertz_constant", std::to_string(v), "must be > 0"});
+            if (!(v > 0) || !std::isfinite(v))
+              throw InputError(Diagnostic{"", 0, 0, "hertz_constant", fmt::format("{}", v), "must be finite and > 0"});
             x.interaction.hertz_constant = v;
           },
           "C_H (N/m^1.5) used by the solver; may be changed before solve()")
@@ -420,12 +422,15 @@ std::vector<std::string> write_run(const Run& r, const std::string& dir) {
 
 void bind_run(py::module_& m) {
   py::class_<Run, std::shared_ptr<Run>>(m, "RunResult", "a whole run: model, solution, field, sound")
-      .def(py::init([](ModelPtr model, SolutionPtr s, FieldPtr f, SoundPtr snd) {
-             auto r = std::make_shared<Run>(Run{model, s, f, snd, nullptr, model->warnings, 0});
+      .def(py::init([](ModelPtr model, SolutionPtr s, FieldPtr f, SoundPtr snd, SoundPtr without) {
+             if (s->model_id != model->id)
+               throw InputError(Diagnostic{"", 0, 0, "solution", "", "was solved from another model than this one"});
+             auto r = std::make_shared<Run>(Run{model, s, f, snd, without, model->warnings, 0});
              if (snd) r->warnings.insert(r->warnings.end(), snd->warnings.begin(), snd->warnings.end());
              return r;
            }),
-           py::arg("model"), py::arg("solution"), py::arg("field") = nullptr, py::arg("sound") = nullptr)
+           py::arg("model"), py::arg("solution"), py::arg("field") = nullptr, py::arg("sound") = nullptr,
+           py::arg("sound_without_defects") = nullptr)
       .def_readonly("model", &Run::model)
       .def_readonly("solution", &Run::solution)
       .def_readonly("field", &Run::field)
@@ -508,6 +513,17 @@ void bind_study(py::module_& m) {
       py::arg("case"), py::arg("directory") = "", py::arg("progress") = py::none());
 }
 
+// The analysis reports the command line's option names (--column, --calibration): give the
+// keyword names instead.
+std::vector<Diagnostic> python_keys(const InputError& e) {
+  std::vector<Diagnostic> out = e.diagnostics();
+  for (auto& d : out) {
+    if (d.key == "--column") d.key = "columns";
+    else if (d.key.rfind("--", 0) == 0) d.key = d.key.substr(2);
+  }
+  return out;
+}
+
 void bind_analysis(py::module_& m) {
   using A = analysis::Analysis;
   py::class_<A, std::shared_ptr<A>>(m, "Analysis", "bands, levels and Fast histories of a measured record")
@@ -524,7 +540,11 @@ void bind_analysis(py::module_& m) {
   m.def(
       "analyze",
       [](const std::string& path, const analysis::AnalyzeTextOptions& t) {
-        return std::make_shared<A>(analysis::analyze_file(path, analysis::parse_options(t, "")));
+        try {
+          return std::make_shared<A>(analysis::analyze_file(path, analysis::parse_options(t, "")));
+        } catch (const InputError& e) {
+          throw InputError(python_keys(e));
+        }
       },
       py::arg("path"), py::arg("options"), py::call_guard<py::gil_scoped_release>());
   py::class_<analysis::AnalyzeTextOptions>(m, "AnalyzeOptions")

@@ -173,9 +173,6 @@ def test_missing_file_is_an_input_error(tmp_path):
         rn.analyze(tmp_path / "missing.wav")
 
 
-@pytest.mark.xfail(strict=True, reason="binding bug: rn.analyze(calibration=-1) / columns=[unknown] give diagnostic "
-                                       "keys '--calibration' / '--column' (the CLI's names), while the other options "
-                                       "have their Python names (options.hpp: prefix '' for Python)")
 def test_calibration_and_column_errors_name_the_python_keyword(tone_wav):
     with pytest.raises(rn.InputError) as info:
         rn.analyze(tone_wav, calibration=-1.0)
@@ -185,8 +182,6 @@ def test_calibration_and_column_errors_name_the_python_keyword(tone_wav):
     assert [d.key for d in info.value.diagnostics] == ["columns"]
 
 
-@pytest.mark.xfail(strict=True, reason="binding bug: rn.analyze(columns='ch1') does list('ch1') and asks for the "
-                                       "columns 'c', 'h', '1' (unknown column c); a str should be one column")
 def test_a_single_column_name_as_a_string(tone_wav):
     levels = rn.analyze(tone_wav, columns="ch1").summary["levels"]
     assert set(levels) == {"ch1"}

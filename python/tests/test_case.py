@@ -113,8 +113,6 @@ def test_to_toml_is_the_resolved_case_in_si():
     assert math.isclose(case["run.speed"], 10.0)
 
 
-@pytest.mark.xfail(strict=True, reason="binding bug: Case.set(**values) applies the keys one by one, so a bad "
-                                       "second key leaves the first applied (case[key] = value is atomic)")
 def test_a_failed_set_of_several_keys_leaves_the_case_unchanged():
     case = rn.load_case("wheel_flat_150kmh")
     with pytest.raises(rn.InputError):
@@ -123,9 +121,6 @@ def test_a_failed_set_of_several_keys_leaves_the_case_unchanged():
     assert case["run.speed"] == pytest.approx(150 / 3.6, rel=1e-9)
 
 
-@pytest.mark.xfail(strict=True, reason="binding limitation: Case[key] parses case.resolved.toml, written with 12 "
-                                       "significant digits, so 100 km/h reads 27.7777777778, not the 100/3.6 the "
-                                       "run uses (summary.json has it exactly)")
 def test_case_values_are_the_values_the_run_uses():
     case = rn.load_case("wheel_flat_150kmh", set={"run.speed": "100 km/h"})
     assert case["run.speed"] == 100 / 3.6

@@ -68,7 +68,7 @@ def test_changing_the_hertz_constant_changes_the_peak_force(flat_case):
     assert summary["contact"]["hertz_constant_N_per_m1.5"] == pytest.approx(stiff / 4, rel=1e-12)
 
 
-@pytest.mark.parametrize("bad", [0.0, -1.0, float("nan")])
+@pytest.mark.parametrize("bad", [0.0, -1.0, float("nan"), float("inf")])
 def test_an_invalid_hertz_constant_is_an_input_error(flat_case, bad):
     model = rn.build(flat_case)
     before = model.hertz_constant
@@ -76,7 +76,7 @@ def test_an_invalid_hertz_constant_is_an_input_error(flat_case, bad):
         model.hertz_constant = bad
     (d,) = info.value.diagnostics
     assert d.key == "hertz_constant"
-    assert d.rule == "must be > 0"
+    assert d.rule == "must be finite and > 0"
     assert model.hertz_constant == before
 
 
@@ -135,8 +135,6 @@ except rn.InputError as e:
 """
 
 
-@pytest.mark.xfail(strict=True, reason="binding bug: rn.sound(model, solution, field) with a field made from "
-                                       "another model is not checked and crashes the interpreter (SIGSEGV)")
 def test_a_field_of_another_model_is_an_input_error_not_a_crash(tmp_path):
     script = tmp_path / "mismatch.py"
     script.write_text(MISMATCH, encoding="utf-8")
@@ -145,11 +143,20 @@ def test_a_field_of_another_model_is_an_input_error_not_a_crash(tmp_path):
     assert done.stdout.startswith("InputError")
 
 
-@pytest.mark.xfail(strict=True, reason="binding bug: the Diagnostic of model.hertz_constant = v shows v with "
-                                       "std::to_string (six decimals), so -1e-9 reads '-0.000000'")
 def test_the_hertz_constant_diagnostic_shows_the_value_given(flat_case):
     model = rn.build(flat_case)
     with pytest.raises(rn.InputError) as info:
         model.hertz_constant = -1e-9
     (d,) = info.value.diagnostics
     assert float(d.value) == -1e-9
+
+
+def test_stages_of_different_runs_are_not_mixed(flat_case):
+    a, b = rn.build(flat_case), rn.build(flat_case)
+    solution = rn.solve(a)
+    with pytest.raises(rn.InputError) as info:
+        rn.vibration_field(b, solution)
+    assert info.value.diagnostics[0].key == "solution"
+    assert "another model" in info.value.diagnostics[0].rule
+    with pytest.raises(rn.InputError):
+        rn.RunResult.from_stages(b, solution)

@@ -302,6 +302,22 @@ ReceiverSound seed001_receiver(const VibrationField& vf, const SourceGeometry& g
   return rs;
 }
 
+// The field's tables must agree with each other and with the histories (a field changed by a
+// script, or taken from another run, must not index past them).
+void check_consistent(const VibrationField& vf, const field::VelocityHistories* h) {
+  const std::size_t nb = vf.bands.size();
+  bool ok = vf.rail_x_m.size() == vf.rail_ms.size() && vf.rail_dx_m.size() == vf.rail_ms.size() &&
+            vf.sleeper_x_m.size() == vf.sleeper_ms.size();
+  for (const auto* table : {&vf.rail_ms, &vf.sleeper_ms, &vf.wheel_ms})
+    for (const auto& row : *table) ok = ok && row.size() == nb;
+  if (h) ok = ok && h->rail_v.size() == vf.rail_ms.size() && h->sleeper_v.size() == vf.sleeper_ms.size() &&
+              h->wheel_v.size() == vf.wheel_ms.size();
+  if (!ok)
+    throw_input_error("field", fmt::format("{} rail points, {} sleepers, {} wheels, {} bands", vf.rail_ms.size(),
+                                           vf.sleeper_ms.size(), vf.wheel_ms.size(), nb),
+                      "the vibration field's tables do not agree with its points, bands or velocity histories");
+}
+
 }  // namespace
 
 std::vector<Receiver> receivers(const SoundOptions& s, double joint_x_m) {
@@ -330,6 +346,7 @@ SoundResult compute_sound(const VibrationField& vf, const SourceGeometry& g, con
     out.warnings.push_back("the run is too short for any third-octave band up to run.max_frequency: no sound");
     return out;
   }
+  check_consistent(vf, histories);
   if (g.wheel_start_x_m.size() < vf.wheel_ms.size())
     throw_input_error("wheel_start_x_m", fmt::format("{} positions", g.wheel_start_x_m.size()),
                       fmt::format("the source geometry needs one start position per wheel of the field ({})",

@@ -416,7 +416,10 @@ struct TomlTree {
   std::vector<std::pair<std::string, std::vector<TomlTree>>> arrays;
 };
 
-std::string number(double x) { return fmt::format("{:.12g}", x); }
+// Shortest text that reads back as the same double: re-running case.resolved.toml reproduces the run.
+std::string number(double x) { return fmt::format("{}", x); }
+// Defaults in the reference, for reading: 12 significant digits.
+std::string doc_number(double x) { return fmt::format("{:.12g}", x); }
 
 std::string toml_quoted(const std::string& s) {
   std::string out = "\"";
@@ -497,11 +500,11 @@ class DocWriter final : public FieldVisitor {
  public:
   std::string out;
   void quantity(const char* key, double& value, units::Dimension dim, Rule rule, const char* doc) override {
-    row(key, units::si_unit_name(dim), number(value), doc, rule);
+    row(key, units::si_unit_name(dim), doc_number(value), doc, rule);
   }
   void optional_quantity(const char* key, std::optional<double>& value, units::Dimension dim, Rule rule,
                          const char* doc) override {
-    row(key, units::si_unit_name(dim), value ? number(*value) : "auto", doc, rule);
+    row(key, units::si_unit_name(dim), value ? doc_number(*value) : "auto", doc, rule);
   }
   void integer(const char* key, int& value, Rule rule, const char* doc) override {
     row(key, "integer", std::to_string(value), doc, rule);
@@ -522,7 +525,7 @@ class DocWriter final : public FieldVisitor {
   void quantity_list(const char* key, std::vector<double>& values, units::Dimension dim, Rule rule,
                      const char* doc) override {
     std::string s = "[";
-    for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + number(values[i]);
+    for (std::size_t i = 0; i < values.size(); ++i) s += (i ? ", " : "") + doc_number(values[i]);
     row(key, "list of " + units::si_unit_name(dim), values.empty() ? "auto" : s + "]", doc, rule);
   }
   void integer_list(const char* key, std::vector<int>& values, const char* doc) override {

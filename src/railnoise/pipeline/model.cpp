@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "railnoise/excitation/rolling_circle.hpp"
@@ -176,14 +177,18 @@ Model& Model::operator=(Model&& o) noexcept {
   stable_time_step_s = o.stable_time_step_s;
   bending_wavelength_at_max_frequency_m = o.bending_wavelength_at_max_frequency_m;
   warnings = std::move(o.warnings);
+  id = o.id;
   interaction.track = track.get();
   interaction.vehicle = &vehicle;
   return *this;
 }
 
 Model build(const Case& c) {
+  static std::atomic<std::uint64_t> next_id{1};
   try {
-    return build_located(c);
+    Model m = build_located(c);
+    m.id = next_id++;
+    return m;
   } catch (const InputError& e) {
     throw config::with_locations(c, e);
   }

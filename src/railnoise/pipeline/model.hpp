@@ -5,6 +5,7 @@
 // every numerical caveat becomes a warning.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,6 +39,7 @@ struct Model {
   double stable_time_step_s = 0;  // central difference only (0 for newmark)
   double bending_wavelength_at_max_frequency_m = 0;
   std::vector<std::string> warnings;
+  std::uint64_t id = 0;  // unique per build: a Solution records the model it came from
 
   Model() = default;
   Model(Model&& other) noexcept;

@@ -15,6 +15,25 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Stages from different runs must not be mixed (the field and histories index the model's points).
+void check_solution(const Model& m, const Solution& s) {
+  if (s.model_id != m.id)
+    throw_input_error("solution", fmt::format("of model {}", s.model_id),
+                      fmt::format("was solved from another model than this one ('{}', model {}): pass the model "
+                                  "it came from", m.resolved.name, m.id));
+}
+
+void check_field(const Model& m, const field::VibrationField& f) {
+  const std::size_t rail = m.interaction.field_rail_x_m.size(), wheels = m.vehicle.wheel_dofs.size();
+  const std::size_t sleepers = m.track->layout().supports.size();
+  if (f.rail_ms.size() != rail || f.wheel_ms.size() != wheels || f.sleeper_ms.size() != sleepers)
+    throw_input_error("field",
+                      fmt::format("{} rail points, {} sleepers, {} wheels", f.rail_ms.size(), f.sleeper_ms.size(),
+                                  f.wheel_ms.size()),
+                      fmt::format("does not belong to model '{}' ({} rail points, {} sleepers, {} wheels): pass the "
+                                  "field made from this model's solution", m.resolved.name, rail, sleepers, wheels));
+}
+
 }  // namespace
 
 Solution solve(const Model& m, const Progress& progress, std::optional<CaseSpectra>* spectra) {
@@ -30,10 +49,12 @@ Solution solve(const Model& m, const Progress& progress, std::optional<CaseSpect
     s.time = dynamics::simulate(m.interaction, m.settings, progress);
   }
   s.wall_time_s = seconds_since(t0);
+  s.model_id = m.id;
   return s;
 }
 
 field::VibrationField vibration_field(const Model& m, const Solution& s) {
+  check_solution(m, s);
   if (s.frequency) return frequency::vibration_field(*s.frequency);
   RAILNOISE_ASSERT(s.time.has_value(), "a solution holds the time or the frequency domain");
   return vibration_field(m, *s.time);
@@ -48,6 +69,7 @@ field::VibrationField vibration_field(const Model& m, const dynamics::Interactio
 }
 
 acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, const dynamics::InteractionResult* time) {
+  check_field(m, f);
   auto out = acoustics::compute_sound(f, source_geometry(m), m.resolved.sound, receivers(m.resolved),
                                       time ? &time->field : nullptr);
   if (time) out.track_input_power_W = dynamics::track_input_power(*time);
@@ -55,6 +77,7 @@ acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, con
 }
 
 acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f) {
+  check_solution(m, s);
   return sound(m, f, s.time ? &*s.time : nullptr);
 }
 

@@ -42,6 +42,7 @@ struct Solution {
   std::optional<frequency::FrequencyDomainVibration> frequency;  // run.domain = "frequency"
   std::string frequency_rail_model;                              // frequency: the rail model used
   double wall_time_s = 0;
+  std::uint64_t model_id = 0;                                    // Model::id of the model solved
 };
 
 // Runs the solver of the model's domain. Frequency domain: the speed-independent receptances are

@@ -135,6 +135,10 @@ std::string summary_json(const Model& m, const Solution& s, const acoustics::Sou
 
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                                const acoustics::SoundResult* without, const std::string& dir) {
+  if (s.model_id != m.id)
+    throw_input_error("solution", fmt::format("of model {}", s.model_id),
+                      fmt::format("was solved from another model than '{}': its results would be written under "
+                                  "the wrong case", m.resolved.name));
   std::vector<std::string> files = {"summary.json"};
   output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
   if (s.time) {
