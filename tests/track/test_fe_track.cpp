@@ -26,17 +26,6 @@ RailSection uic54() {
   return s;
 }
 
-an::BeamProperties beam_of(const RailSection& s) {
-  an::BeamProperties b;
-  b.youngs_modulus_Pa = s.youngs_modulus_Pa;
-  b.shear_modulus_Pa = s.shear_modulus_Pa();
-  b.density_kg_per_m3 = s.density_kg_per_m3;
-  b.area_m2 = s.area_m2;
-  b.second_moment_m4 = s.second_moment_m4;
-  b.shear_coefficient = s.shear_coefficient;
-  return b;
-}
-
 // Static deflection at x under a unit load at x (with the loaded element's own deflection).
 double static_point_deflection(const FeTrack& T, double x) {
   BandCholesky chol(T.stiffness());
@@ -98,7 +87,7 @@ TEST(FeTrack, StaticDeflectionMatchesDiscreteSupportModelAndWinklerEstimate) {
   sp.pad_stiffness_N_per_m = kp;
   sp.sleeper_mass_kg = 150;
   sp.ballast_stiffness_N_per_m = kb;
-  const auto b = beam_of(T.layout().rail);
+  const auto b = analytic_beam(T.layout().rail);
   const double w = 2 * std::numbers::pi * 1e-3;
   const auto ref_s = an::timoshenko_discrete_receptance(b, xs, {sp}, w, x_sleeper, {x_sleeper});
   const auto ref_m = an::timoshenko_discrete_receptance(b, xs, {sp}, w, x_mid, {x_mid});
@@ -140,7 +129,7 @@ TEST(FeTrack, ReceptanceMatchesAnalyticDiscreteSupportModel) {
   sp.sleeper_mass_kg = 150;
   sp.ballast_stiffness_N_per_m = 45e6;
   sp.ballast_damping_N_s_per_m = 32e3;
-  const auto b = beam_of(T.layout().rail);
+  const auto b = analytic_beam(T.layout().rail);
   const double x_sl = xs[N / 2], x_mid = x_sl + 0.5 * s;
 
   std::vector<double> f;
@@ -206,7 +195,7 @@ TEST(FeTrack, ReceptanceMatchesAnalyticDiscreteSupportModel) {
 // error falls as h^4.
 TEST(TimoshenkoElement, PinnedPinnedFrequencyConvergesAsHSquared) {
   const RailSection r = uic54();
-  const an::BeamProperties b = beam_of(r);
+  const an::BeamProperties b = analytic_beam(r);
   const double L = 0.6;
   auto fe_mode2 = [&](const BeamElementProperties& p, int n) {
     const int nd = 2 * (n + 1);
