@@ -16,6 +16,7 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
+	@echo "railnoise: build/railnoise; Python: PYTHONPATH=$(abspath $(BUILD_DIR))/python $$(cat $(BUILD_DIR)/python/interpreter) -c 'import railnoise'"
 
 run: build
 	@$(BUILD_DIR)/railnoise run

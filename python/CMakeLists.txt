@@ -2,6 +2,8 @@
 # package files). Use it with PYTHONPATH=build/python.
 find_package(pybind11 2.10 CONFIG REQUIRED)
 set(RAILNOISE_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/railnoise)
+# The interpreter the package is for (make prints it with the PYTHONPATH to use).
+file(WRITE ${CMAKE_BINARY_DIR}/python/interpreter "${Python3_EXECUTABLE}")
 pybind11_add_module(_railnoise MODULE src/module.cpp)
 target_link_libraries(_railnoise PRIVATE railnoise_lib)
 set_target_properties(_railnoise PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${RAILNOISE_PYTHON_DIR})
