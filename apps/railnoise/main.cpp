@@ -220,6 +220,7 @@ int cmd_cases() {
 int main(int argc, char** argv) {
   CLI::App app{"railnoise: wheel-rail impact and rolling noise"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("railnoise ") + RAILNOISE_VERSION);
   std::string case_arg, out;
   std::vector<std::string> sets;
   bool quiet = false;

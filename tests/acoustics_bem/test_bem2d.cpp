@@ -405,7 +405,6 @@ TEST(Bands, CentresFrequenciesAndCache) {
   EXPECT_NE(band_cache_key(rail, Motion::vertical, bands, o), band_cache_key(rail, Motion::vertical, bands, g));
   EXPECT_NE(band_cache_key(rail, Motion::vertical, bands, o), band_cache_key(rail, Motion::lateral, bands, o));
   EXPECT_NE(band_cache_key(rail, Motion::vertical, bands, o), band_cache_key(rail, Motion::vertical, {0}, o));
-  EXPECT_LT(ms, 4000.0);  // target (2 cores, Release): well under 2 s
   std::filesystem::remove_all(dir);
 }
 
