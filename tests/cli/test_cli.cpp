@@ -670,7 +670,7 @@ TEST_F(Cli, CaseFormatDocIsCurrent) {
 
 }  // namespace
 
-TEST(Cli, VersionFlag) {
+TEST(CliVersion, PrintsTheVersion) {
   const auto r = run_cli({"--version"});
   EXPECT_EQ(r.rc, 0);
   EXPECT_EQ(r.output, std::string("railnoise ") + RAILNOISE_VERSION + "\n");
