@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // railnoise command line: parse arguments, call the stages, map errors to exit codes.
-//   0 success, 2 bad input (file, line, key, value, rule), 3 numerical failure, 1 internal error.
+//   0 success, 2 bad input (file, line, key, value, rule), 3 numerical failure, 4 input/output error
+//   (results folder, disk), 5 out of memory, 1 internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -17,6 +18,7 @@
 #include "railnoise/analysis/options.hpp"
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/core/error.hpp"
+#include "railnoise/output/results.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
 
@@ -56,6 +58,7 @@ void print_warnings(const std::vector<std::string>& ws) {
 
 int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {
   const std::string dir = pipeline::results_directory(c, out);
+  output::check_writable_directory(dir);
   pipeline::RunOptions o;
   if (!quiet) o.message = [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", m); };
   o.built = [](const pipeline::Model& m) { print_warnings(m.warnings); };
@@ -99,6 +102,7 @@ void print_levels(const acoustics::SoundResult& sound) {
 int cmd_run(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets, bool quiet) {
   const config::Case c = load_case(case_arg, sets);
   if (!c.run.speeds_m_per_s.empty()) return cmd_speed_study(c, out, quiet);
+  output::check_writable_directory(pipeline::results_directory(c, out));
   double sim_time = 0;
   const auto r = pipeline::run(c, run_progress(quiet, sim_time));
   if (r.sound) print_warnings(r.sound->warnings);
@@ -121,6 +125,7 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
 
 int cmd_frf(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets) {
   const config::Case c = load_case(case_arg, sets);
+  output::check_writable_directory(pipeline::results_directory(c, out));
   const auto run = pipeline::frf(c);
   const auto& r = run.result;
   print_warnings(r.warnings);
@@ -143,10 +148,7 @@ int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets)
     read = config::try_read_case_text(app::kDefaultCaseToml, "<built-in default case>", sets);
   } else {
     const std::string path = find_case(case_arg);
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    read = config::try_read_case_text(ss.str(), path, sets);
+    read = config::try_read_case_text(config::read_case_file_text(path), path, sets);
   }
   std::vector<Diagnostic> problems = read.problems;
   if (problems.empty()) problems = pipeline::validate_case(read.c);
@@ -278,6 +280,16 @@ int main(int argc, char** argv) {
   } catch (const NumericalError& e) {
     fmt::print(stderr, "railnoise: numerical failure: {}\n", e.what());
     return 3;
+  } catch (const IoError& e) {
+    fmt::print(stderr, "railnoise: input/output error: {}\n", e.what());
+    return 4;
+  } catch (const std::filesystem::filesystem_error& e) {
+    fmt::print(stderr, "railnoise: input/output error: {}\n", e.what());
+    return 4;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "railnoise: out of memory: the run needs more memory than this machine has (shorten "
+                       "run.travel_distance, lower run.max_frequency or record fewer points)\n");
+    return 5;
   } catch (const std::exception& e) {
     fmt::print(stderr, "railnoise: {}\n", e.what());
     return 1;

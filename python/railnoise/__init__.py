@@ -21,13 +21,14 @@ from . import _railnoise as _core
 __version__ = _core.__version__
 InputError = _core.InputError
 NumericalError = _core.NumericalError
+IoError = _core.IoError
 Diagnostic = _core.Diagnostic
 Model = _core.Model
 Solution = _core.Solution
 VibrationField = _core.VibrationField
 
 __all__ = ["Case", "load_case", "cases", "check", "build", "solve", "vibration_field", "sound", "run",
-           "RunResult", "Sound", "speed_study", "SpeedStudy", "frf", "analyze", "InputError", "NumericalError",
+           "RunResult", "Sound", "speed_study", "SpeedStudy", "frf", "analyze", "InputError", "NumericalError", "IoError",
            "Diagnostic", "Model", "Solution", "VibrationField", "case_format"]
 
 
@@ -127,8 +128,7 @@ class Case:
 def load_case(path_or_name, set=None):
     """Reads a case file, or a bundled case by name; `set` maps keys to values like --set."""
     path = _core.find_case_file(os.fspath(path_or_name))
-    with open(path, encoding="utf-8") as f:
-        text = f.read()
+    text = _core.read_case_file_text(path)  # InputError for a directory, a device or an empty file
     overrides = [_override(k, v) for k, v in (set or {}).items()]
     return Case(text, path, overrides)
 

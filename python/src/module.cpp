@@ -70,7 +70,7 @@ pipeline::Progress progress_of(const py::object& callback) {
 
 // ---- Errors ------------------------------------------------------------------------------------
 
-py::handle g_input_error, g_numerical_error;
+py::handle g_input_error, g_numerical_error, g_io_error;
 
 void bind_errors(py::module_& m) {
   py::class_<Diagnostic>(m, "Diagnostic", "one problem with the input: where it is and which rule it breaks")
@@ -88,6 +88,9 @@ void bind_errors(py::module_& m) {
   g_numerical_error = PyErr_NewExceptionWithDoc("railnoise.NumericalError",
                                                 "a numerical failure that makes a result untrustworthy",
                                                 PyExc_ArithmeticError, nullptr);
+  g_io_error = PyErr_NewExceptionWithDoc("railnoise.IoError", "a file could not be read or written (results folder, disk)",
+                                         PyExc_OSError, nullptr);
+  m.attr("IoError") = g_io_error;
   m.attr("InputError") = g_input_error;
   m.attr("NumericalError") = g_numerical_error;
   py::register_exception_translator([](std::exception_ptr p) {
@@ -99,6 +102,8 @@ void bind_errors(py::module_& m) {
       PyErr_SetObject(g_input_error.ptr(), error.ptr());
     } catch (const NumericalError& e) {
       PyErr_SetString(g_numerical_error.ptr(), e.what());
+    } catch (const IoError& e) {
+      PyErr_SetString(g_io_error.ptr(), e.what());
     }
   });
 }
@@ -125,6 +130,7 @@ void bind_case(py::module_& m) {
       },
       py::arg("text"), py::arg("file"), py::arg("overrides"));
   m.def("find_case_file", [](const std::string& arg) { return config::find_case_file(arg); });
+  m.def("read_case_file_text", [](const std::string& path) { return config::read_case_file_text(path); });
   m.def("case_folders", [] { return config::case_folders(); });
   m.def("check", [](const config::Case& c) {
     std::vector<std::string> warnings;

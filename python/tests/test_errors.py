@@ -100,3 +100,23 @@ def test_unsupported_value_type_is_a_type_error():
     with pytest.raises(TypeError):
         case["run.speeds"] = [{"speed": 1}]
     assert case.overrides == []
+
+
+def test_a_directory_or_an_empty_file_is_not_a_case(tmp_path):
+    with pytest.raises(rn.InputError) as info:
+        rn.load_case(tmp_path)
+    assert "is not a case file" in info.value.diagnostics[0].rule
+    empty = tmp_path / "empty.toml"
+    empty.write_text("\n", encoding="utf-8")
+    with pytest.raises(rn.InputError) as info:
+        rn.load_case(empty)
+    assert "empty" in info.value.diagnostics[0].rule
+
+
+def test_an_unwritable_results_folder_is_an_io_error(flat_run, tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x", encoding="utf-8")
+    with pytest.raises(rn.IoError) as info:
+        flat_run.write(blocker / "sub")
+    assert issubclass(rn.IoError, OSError)
+    assert "cannot create the results folder" in str(info.value)

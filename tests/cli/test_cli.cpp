@@ -675,3 +675,51 @@ TEST(CliVersion, PrintsTheVersion) {
   EXPECT_EQ(r.rc, 0);
   EXPECT_EQ(r.output, std::string("railnoise ") + RAILNOISE_VERSION + "\n");
 }
+
+// ---- no silent defaults, safe names, exit codes (issue 16) -------------------------------------
+
+TEST_F(Cli, ADirectoryOrADeviceIsNotACaseFile) {
+  for (const std::string path : {dir_.string(), std::string("/dev/null")}) {
+    for (const char* cmd : {"check", "run", "frf"}) {
+      const auto r = run_cli({cmd, path});
+      EXPECT_EQ(r.rc, 2) << cmd << " " << path << ": " << r.output;
+      EXPECT_TRUE(contains(r.output, path + ": is not a case file")) << r.output;
+    }
+  }
+}
+
+TEST_F(Cli, AnEmptyCaseFileIsAnError) {
+  const auto empty = write_case("empty.toml", "\n  \n");
+  const auto r = run_cli({"check", empty.string()});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "the case file is empty")) << r.output;
+  const auto comments = write_case("comments.toml", "# nothing but a comment\n");
+  const auto c = run_cli({"run", comments.string()});
+  EXPECT_EQ(c.rc, 2) << c.output;
+  EXPECT_TRUE(contains(c.output, "the case sets no key")) << c.output;
+}
+
+TEST_F(Cli, TheCaseNameIsAFileNameNotAPath) {
+  for (const char* name : {"../../x", "a/b", ".."}) {
+    const std::string text = replace_once(kBase, "name = \"cli_test\"", std::string("name = \"") + name + "\"");
+    const auto p = write_case("named.toml", text);
+    const auto out = check_fails(p);
+    expect_diagnostic(out, p, text, "name = ", {"name", name});
+  }
+  const auto r = run_cli({"check", write_case("b.toml", kBase).string(), "--set", "name=\"x\\u0007y\""});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "x\\x07y")) << r.output;  // escaped, not echoed raw
+  EXPECT_TRUE(contains(r.output, "control characters")) << r.output;
+}
+
+TEST_F(Cli, AnUnwritableResultsFolderIsAnIoErrorBeforeTheRun) {
+  const auto p = write_case("base.toml", kBase);
+  const auto file = write_case("not_a_folder", "x");
+  const auto r = run_cli({"run", p.string(), "--out", (file / "sub").string(), "--quiet"});
+  EXPECT_EQ(r.rc, 4) << r.output;
+  EXPECT_TRUE(contains(r.output, "input/output error")) << r.output;
+  EXPECT_TRUE(contains(r.output, "cannot create the results folder")) << r.output;
+  EXPECT_FALSE(contains(r.output, "peak")) << "the run went ahead: " << r.output;
+  const auto f = run_cli({"frf", p.string(), "--out", (file / "sub").string()});
+  EXPECT_EQ(f.rc, 4) << f.output;
+}

@@ -586,6 +586,22 @@ class DocWriter final : public FieldVisitor {
   std::optional<int> array_item_;
 };
 
+// The case name names the results folder (results/<name>): a file name, never a path.
+void check_case_name(const Case& c, std::vector<Diagnostic>& problems) {
+  const std::string& n = c.name;
+  std::string rule;
+  if (n.empty() || n == "." || n == "..") rule = "must be a file name (it names the results folder results/<name>)";
+  else if (n.find_first_of("/\\") != std::string::npos)
+    rule = "must not contain / or \\: it is a file name, not a path (use output.directory or --out for the folder)";
+  else if (std::any_of(n.begin(), n.end(), [](unsigned char ch) { return ch < 0x20 || ch == 0x7f; }))
+    rule = "must not contain control characters";
+  if (rule.empty()) return;
+  const auto loc = c.locate("name");
+  std::string shown;
+  for (unsigned char ch : n) shown += ch < 0x20 || ch == 0x7f ? fmt::format("\\x{:02x}", ch) : std::string(1, ch);
+  problems.push_back(Diagnostic{loc.file.empty() ? c.source_file : loc.file, loc.line, loc.column, "name", shown, rule});
+}
+
 }  // namespace
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
@@ -616,12 +632,18 @@ ReadResult try_read_case_text(const std::string& toml_text, const std::string& f
                                     fmt::format("not valid TOML: {}", e.description())});
     return r;
   }
+  if (root.empty()) {
+    r.problems.push_back(Diagnostic{file, 0, 0, "", "", "the case sets no key (only comments or blank lines): "
+                                                        "every value would be a default; give at least a name"});
+    return r;
+  }
   std::set<std::string> overridden;
   for (const auto& o : overrides) apply_override(root, o, r.problems, overridden);
   Reader reader(root, file, r.c.sources, r.problems);
   reader.overridden = overridden;
   visit(reader, r.c);
   reader.finish();
+  check_case_name(r.c, r.problems);
   return r;
 }
 
@@ -632,12 +654,23 @@ Case read_case_text(const std::string& toml_text, const std::string& file,
   return r.c;
 }
 
-Case read_case_file(const std::string& path, const std::vector<std::string>& overrides) {
+std::string read_case_file_text(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(Diagnostic{path, 0, 0, "", "", "no such case file"});
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(Diagnostic{path, 0, 0, "", "", "is not a case file (a directory or a device): give a .toml file"});
   std::ifstream in(path);
-  if (!in) throw InputError(Diagnostic{path, 0, 0, "", "", "cannot open the case file"});
+  if (!in) throw InputError(Diagnostic{path, 0, 0, "", "", "cannot open the case file (permissions?)"});
   std::stringstream ss;
   ss << in.rdbuf();
-  return read_case_text(ss.str(), path, overrides);
+  if (ss.str().find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(Diagnostic{path, 0, 0, "", "", "the case file is empty: every value would be a default"});
+  return ss.str();
+}
+
+Case read_case_file(const std::string& path, const std::vector<std::string>& overrides) {
+  return read_case_text(read_case_file_text(path), path, overrides);
 }
 
 std::vector<std::string> case_folders(const std::vector<std::string>& extra_folders) {

@@ -16,6 +16,9 @@ namespace railnoise::config {
 Case read_case_text(const std::string& toml_text, const std::string& file,
                     const std::vector<std::string>& overrides = {});
 Case read_case_file(const std::string& path, const std::vector<std::string>& overrides = {});
+// The text of a case file: InputError for a path that is not a regular file (a directory, a
+// device such as /dev/null), an unreadable file or an empty one.
+std::string read_case_file_text(const std::string& path);
 
 // The same, but returns the problems instead of throwing (for `railnoise check`).
 struct ReadResult {

@@ -41,6 +41,13 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Reading or writing files failed (results folder not writable, disk full): not the input's
+// fault and not a numerical one. The message names the path.
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Internal invariant violated: a bug in railnoise, never a user error.
 class InternalError : public std::logic_error {
  public:

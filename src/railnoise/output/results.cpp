@@ -13,17 +13,44 @@ namespace railnoise::output {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+void create_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot create the results folder: {}", dir.string(), ec.message()));
+}
+
+}  // namespace
+
 void write_file_atomic(const std::string& path, const std::string& content) {
   const fs::path p(path);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  if (p.has_parent_path()) create_folder(p.parent_path());
   const fs::path tmp = p.string() + ".partial";
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw InputError(Diagnostic{path, 0, 0, "", "", "cannot write this file (check the results folder)"});
+    if (!out) throw IoError(fmt::format("{}: cannot write this file (check the results folder)", path));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    if (!out) throw InputError(Diagnostic{path, 0, 0, "", "", "writing failed (disk full?)"});
+    out.flush();
+    if (!out) {
+      out.close();
+      fs::remove(tmp);
+      throw IoError(fmt::format("{}: writing failed (disk full?)", path));
+    }
   }
-  fs::rename(tmp, p);
+  std::error_code ec;
+  fs::rename(tmp, p, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot replace the file: {}", path, ec.message()));
+}
+
+void check_writable_directory(const std::string& dir) {
+  create_folder(dir);
+  const fs::path probe = fs::path(dir) / ".railnoise-write-test.partial";
+  {
+    std::ofstream out(probe, std::ios::binary);
+    if (!out) throw IoError(fmt::format("{}: the results folder is not writable", dir));
+  }
+  fs::remove(probe);
 }
 
 namespace {
