@@ -58,7 +58,7 @@ void print_warnings(const std::vector<std::string>& ws) {
 
 int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {
   const std::string dir = pipeline::results_directory(c, out);
-  output::check_writable_directory(dir);
+  output::check_results_folder(dir);
   pipeline::RunOptions o;
   if (!quiet) o.message = [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", m); };
   o.built = [](const pipeline::Model& m) { print_warnings(m.warnings); };
@@ -102,7 +102,7 @@ void print_levels(const acoustics::SoundResult& sound) {
 int cmd_run(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets, bool quiet) {
   const config::Case c = load_case(case_arg, sets);
   if (!c.run.speeds_m_per_s.empty()) return cmd_speed_study(c, out, quiet);
-  output::check_writable_directory(pipeline::results_directory(c, out));
+  output::check_results_folder(pipeline::results_directory(c, out));
   double sim_time = 0;
   const auto r = pipeline::run(c, run_progress(quiet, sim_time));
   if (r.sound) print_warnings(r.sound->warnings);
@@ -125,11 +125,11 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
 
 int cmd_frf(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets) {
   const config::Case c = load_case(case_arg, sets);
-  output::check_writable_directory(pipeline::results_directory(c, out));
+  output::check_results_folder(pipeline::frf_directory(c, out));
   const auto run = pipeline::frf(c);
   const auto& r = run.result;
   print_warnings(r.warnings);
-  const std::string dir = pipeline::results_directory(run.resolved, out);
+  const std::string dir = pipeline::frf_directory(run.resolved, out);
   const auto files = pipeline::write_frf(run, dir);
   fmt::print("virtual hammer test, wheel removed: {:.0f} .. {:.0f} Hz in {:.0f} Hz steps, {} DOFs\n",
              r.f_Hz.front(), r.f_Hz.back(), run.resolved.frf.f_step_Hz, r.dofs);

@@ -723,3 +723,49 @@ TEST_F(Cli, AnUnwritableResultsFolderIsAnIoErrorBeforeTheRun) {
   const auto f = run_cli({"frf", p.string(), "--out", (file / "sub").string()});
   EXPECT_EQ(f.rc, 4) << f.output;
 }
+
+// ---- a results folder is replaced as a whole (issue 16) -----------------------------------------
+
+std::vector<std::string> names_in(const fs::path& d) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(d)) out.push_back(e.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST_F(Cli, NoFileOfAnEarlierRunSurvives) {
+  const auto p = write_case("base.toml", kBase);
+  const fs::path out = dir_ / "res";
+  auto r = run_cli({"run", p.string(), "--out", out.string(), "--quiet", "--set", "sound.enabled=true"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "sound.csv"));
+  r = run_cli({"run", p.string(), "--out", out.string(), "--quiet", "--set", "sound.enabled=false"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_EQ(names_in(out), (std::vector<std::string>{"case.resolved.toml", "spectra.csv", "summary.json",
+                                                      "time_history.csv"}));
+  EXPECT_EQ(names_in(dir_), (std::vector<std::string>{"base.toml", "res"}));  // no staging folder left
+}
+
+TEST_F(Cli, AFolderThatIsNotARailnoiseResultsFolderIsNotReplaced) {
+  const auto p = write_case("base.toml", kBase);
+  const fs::path out = dir_ / "mine";
+  fs::create_directories(out);
+  write_text(out / "notes.txt", "my notes");
+  ASSERT_TRUE(fs::exists(out / "notes.txt"));
+  const auto r = run_cli({"run", p.string(), "--out", out.string(), "--quiet"});
+  EXPECT_EQ(r.rc, 4) << r.output;
+  EXPECT_TRUE(contains(r.output, "does not look like a railnoise results folder")) << r.output;
+  EXPECT_EQ(names_in(out), std::vector<std::string>{"notes.txt"});
+}
+
+TEST_F(Cli, FrfAndRunWriteIntoDifferentFolders) {
+  const auto p = write_case("base.toml", kBase);
+  const std::string set_dir = "output.directory=\"" + (dir_ / "res").string() + "\"";
+  auto r = run_cli({"run", p.string(), "--quiet", "--set", set_dir});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  r = run_cli({"frf", p.string(), "--set", set_dir, "--set", "frf.f_max=\"500 Hz\""});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "res" / "summary.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "res-frf" / "frf.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "res" / "frf.csv"));
+}

@@ -451,7 +451,9 @@ nlohmann::json analysis_summary(const Analysis& a, const std::vector<std::string
   return j;
 }
 
-std::vector<std::string> write_analysis(const std::string& dir, const Analysis& a) {
+std::vector<std::string> write_analysis(const std::string& final_dir, const Analysis& a) {
+  output::StagedFolder folder(final_dir);  // replaced as a whole
+  const std::string& dir = folder.path();
   std::vector<std::string> files = {"bands.csv", "levels.csv", "levels_fast.csv"};
   output::write_file_atomic(dir + "/bands.csv", bands_csv(a));
   output::write_file_atomic(dir + "/levels.csv", levels_csv(a));
@@ -466,6 +468,7 @@ std::vector<std::string> write_analysis(const std::string& dir, const Analysis& 
   }
   files.push_back("summary.json");
   output::write_file_atomic(dir + "/summary.json", analysis_summary(a, files).dump(2) + "\n");
+  folder.commit();
   return files;
 }
 

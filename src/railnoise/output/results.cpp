@@ -7,6 +7,8 @@
 #include <fstream>
 #include <numbers>
 
+#include <unistd.h>
+
 #include "railnoise/core/error.hpp"
 
 namespace railnoise::output {
@@ -43,14 +45,82 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   if (ec) throw IoError(fmt::format("{}: cannot replace the file: {}", path, ec.message()));
 }
 
-void check_writable_directory(const std::string& dir) {
-  create_folder(dir);
-  const fs::path probe = fs::path(dir) / ".railnoise-write-test.partial";
+namespace {
+
+fs::path normalised(const std::string& dir) {
+  fs::path p = fs::absolute(fs::path(dir)).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p;
+}
+
+// An existing folder may be replaced if it is empty or holds railnoise results.
+void check_replaceable(const fs::path& target) {
+  std::error_code ec;
+  if (!fs::exists(target, ec)) return;
+  if (!fs::is_directory(target, ec))
+    throw IoError(fmt::format("{}: exists and is not a folder: give another results folder", target.string()));
+  if (fs::is_empty(target, ec)) return;
+  for (const char* marker : {"summary.json", "case.resolved.toml", "frf_summary.json", "speed_study.json", "levels.csv"})
+    if (fs::exists(target / marker, ec)) return;
+  throw IoError(fmt::format("{}: exists and does not look like a railnoise results folder (no summary.json or "
+                            "case.resolved.toml); railnoise replaces its results folder as a whole, so give another "
+                            "folder", target.string()));
+}
+
+std::string sibling(const fs::path& target, const char* what) {
+  return (target.parent_path() / fmt::format(".{}.{}-{}", target.filename().string(), what, getpid())).string();
+}
+
+}  // namespace
+
+StagedFolder::StagedFolder(const std::string& target) {
+  const fs::path t = normalised(target);
+  check_replaceable(t);
+  target_ = t.string();
+  staging_ = sibling(t, "partial");
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+  create_folder(staging_);
+}
+
+StagedFolder::~StagedFolder() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void StagedFolder::commit() {
+  const fs::path t(target_);
+  check_replaceable(t);
+  std::error_code ec;
+  const std::string old = sibling(t, "old");
+  const bool had = fs::exists(t, ec);
+  if (had) {
+    fs::remove_all(old, ec);
+    fs::rename(t, old, ec);
+    if (ec) throw IoError(fmt::format("{}: cannot move the old results aside: {}", target_, ec.message()));
+  }
+  fs::rename(staging_, t, ec);
+  if (ec) {
+    std::error_code back;
+    if (had) fs::rename(old, t, back);
+    throw IoError(fmt::format("{}: cannot put the new results in place: {}", target_, ec.message()));
+  }
+  committed_ = true;
+  if (had) fs::remove_all(old, ec);
+}
+
+void check_results_folder(const std::string& dir) {
+  const fs::path t = normalised(dir);
+  check_replaceable(t);
+  create_folder(t.parent_path());
+  const fs::path probe = sibling(t, "write-test");
   {
     std::ofstream out(probe, std::ios::binary);
-    if (!out) throw IoError(fmt::format("{}: the results folder is not writable", dir));
+    if (!out) throw IoError(fmt::format("{}: cannot write in {}", dir, t.parent_path().string()));
   }
-  fs::remove(probe);
+  std::error_code ec;
+  fs::remove(probe, ec);
 }
 
 namespace {

@@ -12,9 +12,28 @@ namespace railnoise::output {
 
 // Throws IoError (naming the path and the system's reason) when the file cannot be written.
 void write_file_atomic(const std::string& path, const std::string& content);
-// Creates the folder if needed and checks that a file can be written in it (IoError otherwise):
-// done before a run, so that an unwritable --out is found before the computation.
-void check_writable_directory(const std::string& dir);
+// A results folder is replaced as a whole: its files are written into a staging folder beside it
+// (".<name>.partial-<pid>"), which takes its place only when every file is written. A failed or
+// interrupted write leaves the old folder as it was; no file of an earlier run survives a new one.
+// Only a folder that is empty or holds railnoise results (summary.json, case.resolved.toml,
+// frf_summary.json, speed_study.json, levels.csv) is replaced; anything else is an IoError.
+class StagedFolder {
+ public:
+  explicit StagedFolder(const std::string& target);
+  ~StagedFolder();
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
+  const std::string& path() const { return staging_; }  // write the files here
+  void commit();                                        // swap the staging folder in
+
+ private:
+  std::string target_, staging_;
+  bool committed_ = false;
+};
+
+// Checks, before a run, that its results folder can be written and replaced (IoError otherwise),
+// so that a bad --out is found before the computation. Creates the parent folders.
+void check_results_folder(const std::string& dir);
 
 std::string time_history_csv(const dynamics::InteractionResult& r);
 std::string frf_csv(const dynamics::FrfResult& r);

@@ -82,7 +82,8 @@ RunResult run_with_spectra(const config::Case& c, const RunOptions& options, std
 
 // The results folder: --out, else output.directory, else results/<name>.
 std::string results_directory(const config::Case& c, const std::string& out_option = "");
-// Writes the run's files into dir (atomically) and returns their names, in the order written.
+// Writes the run's files into dir and returns their names, in the order written. The folder is
+// replaced as a whole (output::StagedFolder): no file of an earlier run survives.
 std::vector<std::string> write(const RunResult& r, const std::string& dir);
 // The same from the stages (sound may be null for a time-domain run without sound).
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
@@ -101,6 +102,9 @@ struct FrfRun {
   dynamics::FrfResult result;
 };
 FrfRun frf(const config::Case& c);
+// The hammer test's folder: --out, else the run's results folder with "-frf" (so that frf and run
+// never write into one folder).
+std::string frf_directory(const config::Case& c, const std::string& out_option = "");
 // frf.csv, frf_summary.json, case.resolved.toml; returns their names.
 std::vector<std::string> write_frf(const FrfRun& r, const std::string& dir);
 

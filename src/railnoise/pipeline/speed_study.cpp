@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 #include "railnoise/output/results.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
@@ -14,6 +15,8 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
     throw InputError(at_key(c, "run.speeds", "a speed study reports sound levels: set sound.enabled = true"));
   study::SpeedStudy st;
   std::optional<CaseSpectra> spectra;  // frequency domain: speed independent, once
+  std::optional<output::StagedFolder> folder;  // the study's folder is replaced as a whole
+  if (!dir.empty()) folder.emplace(dir);
   for (double v : c.run.speeds_m_per_s) {
     config::Case ci = c;
     ci.run.speed_m_per_s = v;
@@ -25,13 +28,14 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
     p.directory = dir.empty() ? std::string() : fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
     p.sound = *r.sound;
     if (r.solution.time && !r.solution.time->wheels.empty()) p.peak_force_N = r.solution.time->wheels[0].peak_force_N;
-    if (!dir.empty()) write(r, p.directory);
+    if (folder) write(r, fmt::format("{}/speed_{:g}kmh", folder->path(), std::round(v * 36) / 10));
     st.points.push_back(std::move(p));
   }
   study::fit_series(st);
-  if (!dir.empty() && !st.points.empty()) {
-    output::write_file_atomic(dir + "/speed_study.csv", study::speed_study_csv(st));
-    output::write_file_atomic(dir + "/speed_study.json", study::speed_study_json(st));
+  if (folder && !st.points.empty()) {
+    output::write_file_atomic(folder->path() + "/speed_study.csv", study::speed_study_csv(st));
+    output::write_file_atomic(folder->path() + "/speed_study.json", study::speed_study_json(st));
+    folder->commit();
   }
   return st;
 }

@@ -134,11 +134,13 @@ std::string summary_json(const Model& m, const Solution& s, const acoustics::Sou
 }
 
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                               const acoustics::SoundResult* without, const std::string& dir) {
+                               const acoustics::SoundResult* without, const std::string& final_dir) {
   if (s.model_id != m.id)
     throw_input_error("solution", fmt::format("of model {}", s.model_id),
                       fmt::format("was solved from another model than '{}': its results would be written under "
                                   "the wrong case", m.resolved.name));
+  output::StagedFolder folder(final_dir);
+  const std::string& dir = folder.path();
   std::vector<std::string> files = {"summary.json"};
   output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
   if (s.time) {
@@ -152,6 +154,7 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
     files.push_back("case.resolved.toml");
   }
   output::write_file_atomic(dir + "/summary.json", summary_json(m, s, sound, without));
+  folder.commit();
   return files;
 }
 
@@ -160,7 +163,13 @@ std::vector<std::string> write(const RunResult& r, const std::string& dir) {
                r.sound_without_defects ? &*r.sound_without_defects : nullptr, dir);
 }
 
-std::vector<std::string> write_frf(const FrfRun& run, const std::string& dir) {
+std::string frf_directory(const config::Case& c, const std::string& out_option) {
+  return out_option.empty() ? results_directory(c) + "-frf" : out_option;
+}
+
+std::vector<std::string> write_frf(const FrfRun& run, const std::string& final_dir) {
+  output::StagedFolder folder(final_dir);
+  const std::string& dir = folder.path();
   const auto& r = run.result;
   output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(run.resolved));
   output::write_file_atomic(dir + "/frf.csv", output::frf_csv(r));
@@ -175,6 +184,7 @@ std::vector<std::string> write_frf(const FrfRun& run, const std::string& dir) {
   j["track"] = {{"dofs", r.dofs}, {"element_length_m", r.element_length_m}, {"length_m", r.track_length_m}};
   j["warnings"] = r.warnings;
   output::write_file_atomic(dir + "/frf_summary.json", j.dump(2) + "\n");
+  folder.commit();
   return {"frf.csv", "frf_summary.json", "case.resolved.toml"};
 }
 
