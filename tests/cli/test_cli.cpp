@@ -769,3 +769,13 @@ TEST_F(Cli, FrfAndRunWriteIntoDifferentFolders) {
   EXPECT_TRUE(fs::exists(dir_ / "res-frf" / "frf.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "res" / "frf.csv"));
 }
+
+TEST_F(Cli, AQuotedNumberWithoutAUnitIsRefused) {
+  const std::string text = replace_once(kBase, "wheel_mass = \"900 kg\"", "wheel_mass = \"900\"");
+  const auto p = write_case("nounit.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "wheel_mass = ", {"vehicle.wheel_mass", "\"900\"", "needs a unit", "900 kg"});
+  // A bare number stays SI.
+  const auto bare = write_case("bare.toml", replace_once(kBase, "wheel_mass = \"900 kg\"", "wheel_mass = 900"));
+  EXPECT_EQ(run_cli({"check", bare.string()}).rc, 0);
+}

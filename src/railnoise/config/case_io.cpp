@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -47,6 +48,20 @@ std::string last_segment(const std::string& dotted) {
 
 // ---------------------------------------------------------------------------------------------
 // Reader: walks the schema and takes values from the TOML tree.
+std::string trimmed(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? std::string() : s.substr(a, b - a + 1);
+}
+
+// A string that is a number and nothing else ("900", " 1e3 ").
+bool is_bare_number(const std::string& s) {
+  const std::string t = trimmed(s);
+  if (t.empty()) return false;
+  char* end = nullptr;
+  (void)std::strtod(t.c_str(), &end);
+  return end && *end == '\0';
+}
+
 class Reader final : public FieldVisitor {
  public:
   Reader(const toml::table& root, std::string file, std::map<std::string, SourceLocation>& sources,
@@ -266,6 +281,12 @@ class Reader final : public FieldVisitor {
       return d->get();
     }
     if (auto s = n.as_string()) {
+      if (dim != units::kDimensionless && is_bare_number(s->get())) {
+        // "900" in quotes: meant with a unit, or as the SI number? Refuse to guess.
+        report(n, key, fmt::format("a quoted value needs a unit (e.g. \"{} {}\"); for SI write the bare number {}",
+                                   trimmed(s->get()), units::si_unit_name(dim), trimmed(s->get())));
+        return std::nullopt;
+      }
       std::string err;
       if (auto v = units::parse_as(s->get(), dim, &err)) return v;
       report(n, key, err + (allow_auto ? " (or \"auto\")" : ""));
