@@ -2,7 +2,9 @@
 // The railnoise command line as a user meets it: case files with mistakes in them, --set
 // overrides, CSV inputs, and the files a successful run writes. Every bad input must exit with
 // code 2 and a message that names the file, the line, the dotted key, the value and the rule.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -778,4 +780,15 @@ TEST_F(Cli, AQuotedNumberWithoutAUnitIsRefused) {
   // A bare number stays SI.
   const auto bare = write_case("bare.toml", replace_once(kBase, "wheel_mass = \"900 kg\"", "wheel_mass = 900"));
   EXPECT_EQ(run_cli({"check", bare.string()}).rc, 0);
+}
+
+TEST(CliStudy, AFailingSpeedStudyPointIsNamed) {
+  const fs::path out = fs::temp_directory_path() / fmt::format("railnoise_study_{}", getpid());
+  const auto r = run_cli({"run", "cases/urban_rolling_noise.toml", "--quiet", "--out", out.string(), "--set",
+                          "run.domain=\"frequency\"", "--set", "run.speeds=[\"120 km/h\", \"0.001 km/h\"]"});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_TRUE(contains(r.output, "speed study, point 0.001 km/h: needs")) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "a failed study leaves no folder";
+  std::error_code ec;
+  fs::remove_all(out, ec);
 }

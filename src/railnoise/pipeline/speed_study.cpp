@@ -10,6 +10,24 @@
 
 namespace railnoise::pipeline {
 
+namespace {
+
+// One point of the study; its errors say which point failed.
+RunResult run_point(const config::Case& c, const RunOptions& o, std::optional<CaseSpectra>& spectra, double v) {
+  const std::string point = fmt::format("speed study, point {:g} km/h", std::round(v * 36e3) / 1e4);
+  try {
+    return run_with_spectra(c, o, &spectra);
+  } catch (const InputError& e) {
+    std::vector<Diagnostic> ds = e.diagnostics();
+    for (auto& d : ds) d.rule = point + ": " + d.rule;
+    throw InputError(ds);
+  } catch (const NumericalError& e) {
+    throw NumericalError(point + ": " + e.what());
+  }
+}
+
+}  // namespace
+
 study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, const RunOptions& o) {
   if (!c.sound.enabled)
     throw InputError(at_key(c, "run.speeds", "a speed study reports sound levels: set sound.enabled = true"));
@@ -22,7 +40,7 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
     ci.run.speed_m_per_s = v;
     ci.run.speeds_m_per_s.clear();
     if (o.message) o.message(fmt::format("speed study: {:.1f} km/h", v * 3.6));
-    const RunResult r = run_with_spectra(ci, o, &spectra);
+    const RunResult r = run_point(ci, o, spectra, v);
     study::SpeedPoint p;
     p.speed_m_per_s = v;
     p.directory = dir.empty() ? std::string() : fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
