@@ -792,3 +792,17 @@ TEST(CliStudy, AFailingSpeedStudyPointIsNamed) {
   std::error_code ec;
   fs::remove_all(out, ec);
 }
+
+TEST_F(Cli, MessagesBlameTheRightKey) {
+  const auto p = write_case("base.toml", kBase);
+  auto out = check_fails(p, {"--set", "run..speed=3"});
+  EXPECT_TRUE(contains(out, "--set: run..speed = 3: a dotted key with an empty part")) << out;
+  out = check_fails(p, {"--set", "run.time_step=\"1 s\""});
+  EXPECT_TRUE(contains(out, "--set: run.time_step = \"1 s\": is longer than the whole run")) << out;
+  EXPECT_FALSE(contains(out, "run.travel_distance")) << out;
+  const std::string text = replace_once(kBase, "[vehicle]", "[vehicel]");
+  const auto misspelt = write_case("misspelt.toml", text);
+  out = check_fails(misspelt);
+  expect_diagnostic(out, misspelt, text, "[vehicel]", {"vehicel = [a table of", "did you mean \"vehicle\""});
+  EXPECT_FALSE(contains(out, "wheel_mass = ")) << "the table's contents were dumped: " << out;
+}

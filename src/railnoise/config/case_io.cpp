@@ -18,6 +18,8 @@ namespace {
 
 std::string node_text(const toml::node& n) {
   if (auto s = n.as_string()) return fmt::format("\"{}\"", s->get());
+  if (n.is_table()) return fmt::format("[a table of {} key(s)]", n.as_table()->size());
+  if (n.is_array_of_tables()) return fmt::format("[[{} table(s)]]", n.as_array()->size());
   std::ostringstream os;
   n.visit([&os](const auto& x) { os << toml::toml_formatter{x}; });
   return os.str();
@@ -387,6 +389,12 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string seg; std::getline(ss, seg, '.');) parts.push_back(seg);
+  if (parts.empty() || key.back() == '.' ||
+      std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); })) {
+    problems.push_back(Diagnostic{"--set", 0, 0, key, value, "a dotted key with an empty part (e.g. run..speed): "
+                                                             "write table.key, e.g. run.speed"});
+    return;
+  }
   toml::table* t = &root;
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     std::string seg = parts[i];

@@ -109,7 +109,11 @@ void check_probes(const Case& c, std::vector<Diagnostic>& p) {
 void check_sizes(const Case& c, std::vector<Diagnostic>& p) {
   const double dt_guess = c.run.time_step_s.value_or(1.0 / (20.0 * c.run.max_frequency_Hz));
   const double steps = c.run.travel_distance_m / (c.run.speed_m_per_s * dt_guess);
-  if (steps < 1.0)
+  if (steps < 1.0 && c.run.time_step_s)
+    p.push_back(at_key(c, "run.time_step", fmt::format("is longer than the whole run (travel_distance / speed = "
+                                                      "{:.3g} s): nothing would be simulated",
+                                                      c.run.travel_distance_m / c.run.speed_m_per_s)));
+  else if (steps < 1.0)
     p.push_back(at_key(c, "run.travel_distance", fmt::format("is shorter than one time step at this speed "
                                                             "({:.3g} m): nothing would be simulated",
                                                             c.run.speed_m_per_s * dt_guess)));
