@@ -18,11 +18,14 @@ namespace {
 
 std::string node_text(const toml::node& n) {
   if (auto s = n.as_string()) return fmt::format("\"{}\"", s->get());
-  if (n.is_table()) return fmt::format("[a table of {} key(s)]", n.as_table()->size());
-  if (n.is_array_of_tables()) return fmt::format("[[{} table(s)]]", n.as_array()->size());
   std::ostringstream os;
   n.visit([&os](const auto& x) { os << toml::toml_formatter{x}; });
-  return os.str();
+  std::string text = os.str();
+  // A whole table (e.g. a misspelt [table]) is named, not dumped; a short inline value is shown.
+  const bool long_text = text.find('\n') != std::string::npos || text.size() > 60;
+  if (long_text && n.is_table()) return fmt::format("[a table of {} key(s)]", n.as_table()->size());
+  if (long_text && n.is_array_of_tables()) return fmt::format("[[{} table(s)]]", n.as_array()->size());
+  return text;
 }
 
 std::string join_key(const std::string& prefix, const std::string& key) {
