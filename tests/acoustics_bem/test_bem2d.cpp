@@ -16,6 +16,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "railnoise/acoustics/bem2d/bands.hpp"
 #include "railnoise/acoustics/bem2d/geometry.hpp"
 #include "railnoise/acoustics/bem2d/hankel.hpp"
@@ -426,4 +429,40 @@ TEST(Bands, GroundChangesLowFrequencyEfficiency) {
 }
 
 }  // namespace
+}  // namespace railnoise::acoustics::bem2d
+
+namespace railnoise::acoustics::bem2d {
+
+TEST(Bands, ADamagedCacheFileIsRecomputedNotUsed) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "railnoise_bem2d_tampered_cache";
+  std::filesystem::remove_all(dir);
+  clear_band_cache();
+  BandOptions o;
+  o.cache_dir = dir.string();
+  const Polygon rail = rail_section(RailProfile::rail_54E1);
+  const std::vector<int> bands = third_octave_bands(400.0, 1000.0);
+  const auto first = band_radiation_efficiency(rail, {Motion::vertical}, bands, o);
+  // Replace the first band's sigma by 1000 in the cache file.
+  const auto path = dir / band_cache_file(band_cache_key(rail, Motion::vertical, bands, o));
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  in.close();
+  std::string text = ss.str();
+  const auto row = text.find('\n', text.find('\n', text.find('\n') + 1) + 1) + 1;  // after 2 comments, header
+  std::vector<std::string> cells;
+  std::stringstream line(text.substr(row, text.find('\n', row) - row));
+  for (std::string c; std::getline(line, c, ',');) cells.push_back(c);
+  ASSERT_EQ(cells.size(), 5u);
+  cells[2] = "1000";
+  text.replace(row, text.find('\n', row) - row,
+               cells[0] + "," + cells[1] + "," + cells[2] + "," + cells[3] + "," + cells[4]);
+  std::ofstream(path) << text;
+  clear_band_cache();
+  const auto again = band_radiation_efficiency(rail, {Motion::vertical}, bands, o);
+  EXPECT_EQ(band_cache_stats().disk_hits, 0) << "the damaged file was used";
+  for (std::size_t b = 0; b < bands.size(); ++b) EXPECT_EQ(again.sigma[b], first.sigma[b]);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace railnoise::acoustics::bem2d

@@ -64,6 +64,10 @@ std::mutex g_mutex;
 std::map<std::string, Entry> g_cache;
 BandCacheStats g_stats;
 
+// Radiation efficiencies of a rail section stay of order one (about 1.2 at most near ka = 1);
+// 10 leaves room for any section while catching corrupted values.
+bool plausible_efficiency(double sigma) { return std::isfinite(sigma) && sigma >= 0.0 && sigma <= 10.0; }
+
 bool read_cache_file(const std::string& path, const std::string& key, std::size_t nbands, Entry& e) {
   std::ifstream in(path);
   if (!in) return false;
@@ -89,6 +93,12 @@ bool read_cache_file(const std::string& path, const std::string& key, std::size_
     }
   }
   if (out.sigma.size() != nbands) return false;
+  // A cache file is data from disk: values no BEM solution can give mean a damaged or edited file,
+  // which is then recomputed (and rewritten) rather than used.
+  for (std::size_t b = 0; b < nbands; ++b)
+    if (!plausible_efficiency(out.sigma[b]) || !plausible_efficiency(out.sigma_u[b]) || out.elements[b] <= 0 ||
+        !(out.centre[b] > 0) || !std::isfinite(out.centre[b]))
+      return false;
   e = std::move(out);
   return true;
 }
