@@ -806,3 +806,17 @@ TEST_F(Cli, MessagesBlameTheRightKey) {
   expect_diagnostic(out, misspelt, text, "[vehicel]", {"vehicel = [a table of", "did you mean \"vehicle\""});
   EXPECT_FALSE(contains(out, "wheel_mass = ")) << "the table's contents were dumped: " << out;
 }
+
+TEST_F(Cli, AProfileInMillimetresReadAsMetresIsRefused) {
+  write_text(dir_ / "mm.csv", "x,z\n-1,0\n0,2\n1,0\n");  // a 2 mm bump written as 2
+  const std::string text = replace_once(kBase, "sleeper_offset = \"0.3 m\"\n",
+                                        "sleeper_offset = \"0.3 m\"\nroughness_csv = \"mm.csv\"\n");
+  const auto p = write_case("mm.toml", text);
+  const auto out = check_fails(p);
+  expect_diagnostic(out, p, text, "roughness_csv", {"track.roughness_csv", "heights reach 2 m", "in mm"});
+  write_text(dir_ / "tall.csv", "x,z\n-1,0\n0,0.02\n1,0\n");  // 20 mm: possible, but said
+  const auto q = write_case("tall.toml", replace_once(text, "mm.csv", "tall.csv"));
+  const auto r = run_cli({"check", q.string()});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "warning: track.roughness_csv: heights up to 0.02 m (20.0 mm)")) << r.output;
+}

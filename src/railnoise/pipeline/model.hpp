@@ -14,6 +14,7 @@
 #include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case.hpp"
 #include "railnoise/contact/hertz.hpp"
+#include "railnoise/core/csv.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/excitation/surfaces.hpp"
@@ -75,6 +76,9 @@ TrackBuild build_track_layout(config::Case& c, double x_travel_lo, double x_trav
 std::optional<roughness::Spectrum> case_roughness_spectrum(const config::Case& c);
 // The contact filter of the synthesised/banded roughness at the static load (nullopt: none).
 std::optional<roughness::ContactFilter> case_contact_filter(const Model& m);
+
+// Largest |z| of a measured profile (m): plausibility checks of profile files.
+double max_height_m(const Profile& profile);
 
 // A data file named in the case, relative to the case file's folder.
 std::string resolve_path(const config::Case& c, const std::string& path);

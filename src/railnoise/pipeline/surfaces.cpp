@@ -65,6 +65,19 @@ void add_synthesised_roughness(Model& m, double x_lo, double x_hi) {
                                    t.roughness_f_min_Hz, t.roughness_seed, t.roughness_contact_filter));
 }
 
+namespace {
+
+// Profiles above 10 mm are possible (a large dip, a step) but rare for roughness: say how they
+// were read.
+void warn_if_tall(Model& m, const Profile& prof, const char* key) {
+  const double z = max_height_m(prof);
+  if (z > 0.01)
+    m.warnings.push_back(fmt::format("{}: heights up to {:.4g} m ({:.1f} mm) were read in metres; is that meant?",
+                                     key, z, 1e3 * z));
+}
+
+}  // namespace
+
 // The joint's gap, step, dip and profile, and the measured rail profile over the track.
 void add_rail_geometry(Model& m, double x_lo, double x_hi) {
   const Case& c = m.resolved;
@@ -75,12 +88,14 @@ void add_rail_geometry(Model& m, double x_lo, double x_hi) {
     m.rail_surface.add_cosine_dip(j.position_m, j.dip_depth_m, j.dip_length_m);
     if (!j.profile_csv.empty()) {
       auto prof = read_profile_csv(resolve_path(c, j.profile_csv), "track.joint.profile_csv");
+      warn_if_tall(m, prof, "track.joint.profile_csv");
       for (double& x : prof.x) x += j.position_m;
       m.rail_surface.add_profile(prof.x, prof.z);
     }
   }
   if (!c.track.roughness_csv.empty()) {
     auto prof = read_profile_csv(resolve_path(c, c.track.roughness_csv), "track.roughness_csv");
+    warn_if_tall(m, prof, "track.roughness_csv");
     if (prof.x.front() > x_lo || prof.x.back() < x_hi)
       m.warnings.push_back(fmt::format("track.roughness_csv covers [{:.3f}, {:.3f}] m but the wheels travel "
                                        "over [{:.3f}, {:.3f}] m; the rail is smooth outside the profile",
@@ -107,6 +122,7 @@ void add_wheel_surfaces(Model& m) {
     }
     if (!c.vehicle.wheel_roughness_csv.empty()) {
       auto prof = read_profile_csv(resolve_path(c, c.vehicle.wheel_roughness_csv), "vehicle.wheel_roughness_csv");
+      if (w == 0) warn_if_tall(m, prof, "vehicle.wheel_roughness_csv");
       ws.add_roughness(prof.x, prof.z);
     }
     m.wheel_surfaces.push_back(std::move(ws));

@@ -2,6 +2,7 @@
 // Cross-field checks of a case (railnoise check): every problem at once, each at its key.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "railnoise/acoustics/bem2d/geometry.hpp"
@@ -148,14 +149,18 @@ void check_rail_section_polygon(const Case& c, std::vector<Diagnostic>& p) {
   }
 }
 
-// Files that must exist.
+// Files that must exist, with heights a running surface can have: above 10 % of the wheel radius
+// a profile is not a surface the rolling-circle model can roll over (millimetres read as metres?).
 void check_files(const Case& c, std::vector<Diagnostic>& p) {
   for (auto [key, file] : {std::pair{"track.roughness_csv", c.track.roughness_csv},
                            std::pair{"track.joint.profile_csv", c.track.joint.profile_csv},
                            std::pair{"vehicle.wheel_roughness_csv", c.vehicle.wheel_roughness_csv}}) {
     if (file.empty()) continue;
     try {
-      (void)read_profile_csv(resolve_path(c, file), key);
+      const double z = max_height_m(read_profile_csv(resolve_path(c, file), key));
+      if (z > 0.1 * c.vehicle.wheel_radius_m)
+        p.push_back(at_key(c, key, fmt::format("its heights reach {:.4g} m, more than 10 % of the wheel radius: the "
+                                               "profile's z column is in metres (was it written in mm?)", z)));
     } catch (const InputError& e) {
       for (auto d : e.diagnostics()) p.push_back(d);
     }
@@ -163,6 +168,12 @@ void check_files(const Case& c, std::vector<Diagnostic>& p) {
 }
 
 }  // namespace
+
+double max_height_m(const Profile& profile) {
+  double z = 0;
+  for (double v : profile.z) z = std::max(z, std::abs(v));
+  return z;
+}
 
 std::vector<Diagnostic> validate_case(const Case& c) {
   std::vector<Diagnostic> p;
