@@ -820,3 +820,15 @@ TEST_F(Cli, AProfileInMillimetresReadAsMetresIsRefused) {
   EXPECT_EQ(r.rc, 0) << r.output;
   EXPECT_TRUE(contains(r.output, "warning: track.roughness_csv: heights up to 0.02 m (20.0 mm)")) << r.output;
 }
+
+TEST_F(Cli, ValuesThatLookLikeAUnitMistakeAreWarned) {
+  const auto p = write_case("base.toml", kBase);
+  const auto r = run_cli({"check", p.string(), "--set", "vehicle.wheel_radius=0.001"});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "warning: vehicle.wheel_radius = 0.001 m is outside the 0.2 .. 0.8 m")) << r.output;
+  const auto ok = run_cli({"check", p.string()});
+  EXPECT_FALSE(contains(ok.output, "wheel_radius")) << ok.output;
+  const auto a = run_cli({"check", "cases/wheel_flat_150kmh.toml", "--set", "vehicle.flats[0].angle=30"});
+  EXPECT_EQ(a.rc, 0) << a.output;
+  EXPECT_TRUE(contains(a.output, "vehicle.flats[0].angle = 30 rad is more than a full turn")) << a.output;
+}

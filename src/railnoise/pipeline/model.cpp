@@ -140,7 +140,8 @@ Model build_located(const Case& input) {
 
   TrackBuild tb = build_track_layout(c, x_lo, x_hi, c.track.mass_matrix == "lumped");
   m.rail = tb.rail;
-  m.warnings = tb.warnings;
+  m.warnings = plausibility_warnings(c);
+  m.warnings.insert(m.warnings.end(), tb.warnings.begin(), tb.warnings.end());
   m.bending_wavelength_at_max_frequency_m = tb.wavelength_m;
   m.track = std::make_unique<track::FeTrack>(tb.layout);
   build_contact(m);

@@ -58,6 +58,8 @@ Model build(const config::Case& c);
 
 // Cross-field checks; all problems at once (railnoise check).
 std::vector<Diagnostic> validate_case(const config::Case& c);
+// Values that are possible but look like a unit mistake (a bare number taken as SI): warnings.
+std::vector<std::string> plausibility_warnings(const config::Case& c);
 
 // The track only (for frf and tests): layout from the case around [x_lo, x_hi] (+ extension);
 // writes the element length and the extension it chose into the case.

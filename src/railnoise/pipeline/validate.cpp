@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "railnoise/acoustics/bem2d/geometry.hpp"
 #include "railnoise/core/csv.hpp"
@@ -173,6 +174,21 @@ double max_height_m(const Profile& profile) {
   double z = 0;
   for (double v : profile.z) z = std::max(z, std::abs(v));
   return z;
+}
+
+std::vector<std::string> plausibility_warnings(const Case& c) {
+  std::vector<std::string> w;
+  const double R = c.vehicle.wheel_radius_m;
+  if (R < 0.2 || R > 0.8)
+    w.push_back(fmt::format("vehicle.wheel_radius = {:.4g} m is outside the 0.2 .. 0.8 m of railway wheels; is "
+                            "that meant (a bare number is in metres)?", R));
+  for (std::size_t i = 0; i < c.vehicle.flats.size(); ++i) {
+    const double a = c.vehicle.flats[i].angle_rad;
+    if (std::abs(a) > 2 * std::numbers::pi)
+      w.push_back(fmt::format("vehicle.flats[{}].angle = {:.4g} rad is more than a full turn; a bare number is in "
+                              "radians (write \"{:.4g} deg\" for degrees)", i, a, a));
+  }
+  return w;
 }
 
 std::vector<Diagnostic> validate_case(const Case& c) {
