@@ -429,8 +429,7 @@ std::vector<std::string> write_run(const Run& r, const std::string& dir) {
 void bind_run(py::module_& m) {
   py::class_<Run, std::shared_ptr<Run>>(m, "RunResult", "a whole run: model, solution, field, sound")
       .def(py::init([](ModelPtr model, SolutionPtr s, FieldPtr f, SoundPtr snd, SoundPtr without) {
-             if (s->model_id != model->id)
-               throw InputError(Diagnostic{"", 0, 0, "solution", "", "was solved from another model than this one"});
+             pipeline::check_same_model(*model, *s);
              auto r = std::make_shared<Run>(Run{model, s, f, snd, without, model->warnings, 0});
              if (snd) r->warnings.insert(r->warnings.end(), snd->warnings.begin(), snd->warnings.end());
              return r;

@@ -298,7 +298,11 @@ BandTable run_band_table(const dynamics::InteractionResult& r, double max_freque
 }
 
 std::string spectra_csv(const dynamics::InteractionResult& r, double max_frequency_Hz, const std::string& case_name) {
-  return band_table_csv(run_band_table(r, max_frequency_Hz),
+  return spectra_csv(run_band_table(r, max_frequency_Hz), case_name);
+}
+
+std::string spectra_csv(const BandTable& run_table, const std::string& case_name) {
+  return band_table_csv(run_table,
                         fmt::format("railnoise spectra of case {}: contact force, wheel and rail at each contact, "
                                     "probes (signal names as in time_history.csv)",
                                     case_name));

@@ -118,6 +118,7 @@ std::vector<BandSignal> run_band_signals(const dynamics::InteractionResult& r);
 // Third-octave table of a run: fs = 1/(dt·record_every), whole run, valid up to run.max_frequency.
 BandTable run_band_table(const dynamics::InteractionResult& r, double max_frequency_Hz);
 std::string spectra_csv(const dynamics::InteractionResult& r, double max_frequency_Hz, const std::string& case_name);
+std::string spectra_csv(const BandTable& run_table, const std::string& case_name);
 nlohmann::json spectra_json(const dynamics::InteractionResult& r, double max_frequency_Hz);
 
 }  // namespace railnoise::output

@@ -15,14 +15,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Stages from different runs must not be mixed (the field and histories index the model's points).
-void check_solution(const Model& m, const Solution& s) {
-  if (s.model_id != m.id)
-    throw_input_error("solution", fmt::format("of model {}", s.model_id),
-                      fmt::format("was solved from another model than this one ('{}', model {}): pass the model "
-                                  "it came from", m.resolved.name, m.id));
-}
-
 void check_field(const Model& m, const field::VibrationField& f) {
   const std::size_t rail = m.interaction.field_rail_x_m.size(), wheels = m.vehicle.wheel_dofs.size();
   const std::size_t sleepers = m.track->layout().supports.size();
@@ -35,6 +27,13 @@ void check_field(const Model& m, const field::VibrationField& f) {
 }
 
 }  // namespace
+
+void check_same_model(const Model& m, const Solution& s) {
+  if (s.model_id != m.id)
+    throw_input_error("solution", fmt::format("of model {}", s.model_id),
+                      fmt::format("was solved from another model than this one ('{}', model {}): pass the model "
+                                  "it came from", m.resolved.name, m.id));
+}
 
 Solution solve(const Model& m, const Progress& progress, std::optional<CaseSpectra>* spectra) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -54,7 +53,7 @@ Solution solve(const Model& m, const Progress& progress, std::optional<CaseSpect
 }
 
 field::VibrationField vibration_field(const Model& m, const Solution& s) {
-  check_solution(m, s);
+  check_same_model(m, s);
   if (s.frequency) return frequency::vibration_field(*s.frequency);
   RAILNOISE_ASSERT(s.time.has_value(), "a solution holds the time or the frequency domain");
   return vibration_field(m, *s.time);
@@ -77,7 +76,7 @@ acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, con
 }
 
 acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f) {
-  check_solution(m, s);
+  check_same_model(m, s);
   return sound(m, f, s.time ? &*s.time : nullptr);
 }
 

@@ -49,6 +49,10 @@ struct Solution {
 // taken from *spectra if it holds them, else computed (and stored there when spectra is given).
 Solution solve(const Model& m, const Progress& progress = {}, std::optional<CaseSpectra>* spectra = nullptr);
 
+// InputError unless the solution was solved from this model (stages of different runs must not be
+// mixed: the field and the histories index the model's points).
+void check_same_model(const Model& m, const Solution& s);
+
 // Stage 3: band mean squares of the surface velocities (third octaves up to run.max_frequency).
 field::VibrationField vibration_field(const Model& m, const Solution& s);
 

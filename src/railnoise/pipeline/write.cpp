@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/output/results.hpp"
@@ -46,7 +47,7 @@ json track_json(const Model& m) {
           {"sleepers", T.layout().supports.size()}};
 }
 
-json time_summary(const Model& m, const dynamics::InteractionResult& r) {
+json time_summary(const Model& m, const dynamics::InteractionResult& r, const output::BandTable& spectra) {
   json j;
   j["railnoise_version"] = RAILNOISE_VERSION;
   j["case"] = m.resolved.name;
@@ -65,7 +66,7 @@ json time_summary(const Model& m, const dynamics::InteractionResult& r) {
       {"note", "Valid up to max_frequency: the time step gives >= 20 steps per period there, the mesh the "
                "stated elements per bending wavelength. The rail is vertical-only; wheels are rigid."},
       {"max_frequency_Hz", m.resolved.run.max_frequency_Hz}};
-  j["spectra"] = output::spectra_json(r, m.resolved.run.max_frequency_Hz);
+  j["spectra"] = output::band_table_json(spectra);
   j["warnings"] = m.warnings;
   return j;
 }
@@ -95,13 +96,15 @@ json frequency_summary(const Model& m, const frequency::FrequencyDomainVibration
 }
 
 // summary.json: the solver's figures and, with sound, its "sound" section (time domain).
+// spectra: the run's band table (time domain; computed by the caller when it also writes spectra.csv).
 json summary_of(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                const acoustics::SoundResult* without) {
+                const acoustics::SoundResult* without, const output::BandTable* spectra) {
   if (!s.time) {
     RAILNOISE_ASSERT(s.frequency && sound, "a frequency-domain run has a field and sound");
     return frequency_summary(m, *s.frequency, *sound);
   }
-  json summary = time_summary(m, *s.time);
+  json summary = time_summary(m, *s.time,
+                              spectra ? *spectra : output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz));
   if (sound) {
     summary["sound"] = output::sound_json(*sound);
     if (without) summary["sound"]["without_defects"] = output::sound_json(*without)["receivers"];
@@ -130,30 +133,29 @@ std::string results_directory(const config::Case& c, const std::string& out_opti
 
 std::string summary_json(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                          const acoustics::SoundResult* without) {
-  return summary_of(m, s, sound, without).dump(2) + "\n";
+  return summary_of(m, s, sound, without, nullptr).dump(2) + "\n";
 }
 
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                                const acoustics::SoundResult* without, const std::string& final_dir) {
-  if (s.model_id != m.id)
-    throw_input_error("solution", fmt::format("of model {}", s.model_id),
-                      fmt::format("was solved from another model than '{}': its results would be written under "
-                                  "the wrong case", m.resolved.name));
+  check_same_model(m, s);
   output::StagedFolder folder(final_dir);
   const std::string& dir = folder.path();
   std::vector<std::string> files = {"summary.json"};
   output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
+  std::optional<output::BandTable> spectra;  // spectra.csv and summary.json's "spectra": one table
   if (s.time) {
+    spectra = output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz);
     output::write_file_atomic(dir + "/time_history.csv", output::time_history_csv(*s.time));
-    output::write_file_atomic(dir + "/spectra.csv",
-                              output::spectra_csv(*s.time, m.resolved.run.max_frequency_Hz, m.resolved.name));
+    output::write_file_atomic(dir + "/spectra.csv", output::spectra_csv(*spectra, m.resolved.name));
     files.insert(files.end(), {"time_history.csv", "spectra.csv", "case.resolved.toml"});
     write_sound(sound, without, dir, files);
   } else {
     write_sound(sound, nullptr, dir, files);
     files.push_back("case.resolved.toml");
   }
-  output::write_file_atomic(dir + "/summary.json", summary_json(m, s, sound, without));
+  output::write_file_atomic(dir + "/summary.json",
+                            summary_of(m, s, sound, without, spectra ? &*spectra : nullptr).dump(2) + "\n");
   folder.commit();
   return files;
 }

@@ -82,16 +82,13 @@ std::string speed_study_csv(const SpeedStudy& s) {
       "# railnoise speed study: L_Aeq per receiver and model, the A-weighted band levels, and the least-squares fits\n"
       "# L = a + b V (V in km/h) and L = a + k lg V, one line per fit after the data\n"
       "receiver,model,speed_km_per_h,LAeq_dBA";
-  std::size_t shortest = 0;
-  for (std::size_t i = 0; i < s.points.size(); ++i)
-    if (s.points[i].sound.bands.size() < s.points[shortest].sound.bands.size()) shortest = i;
-  if (!s.points.empty())
-    for (const auto& b : s.points[shortest].sound.bands.bands) out += fmt::format(",LpA_dBA[{}Hz]", b.label);
-  out += "\n";
   // The bands common to every speed: those of the shortest run (the highest speed).
   std::size_t ref = 0;
   for (std::size_t i = 0; i < s.points.size(); ++i)
     if (s.points[i].sound.bands.size() < s.points[ref].sound.bands.size()) ref = i;
+  if (!s.points.empty())
+    for (const auto& b : s.points[ref].sound.bands.bands) out += fmt::format(",LpA_dBA[{}Hz]", b.label);
+  out += "\n";
   for (std::size_t k = 0; k < s.series.size(); ++k) {
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       const auto& rs = s.points[i].sound.receivers[k];
