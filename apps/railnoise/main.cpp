@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // railnoise command line: parse arguments, call the stages, map errors to exit codes.
 //   0 success, 2 bad input (file, line, key, value, rule), 3 numerical failure, 4 input/output error
-//   (results folder, disk), 5 out of memory, 1 internal error.
+//   (results folder, disk), 5 resources (above the run.max_memory budget, or out of memory),
+//   1 internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -52,6 +54,17 @@ void print_diagnostics(const InputError& e) {
   for (const auto& d : ds) fmt::print(stderr, "  {}\n", d.format());
 }
 
+void print_resource_error(const ResourceError& e) {
+  fmt::print(stderr, "railnoise: the run is too large:\n");
+  for (const auto& d : e.diagnostics()) fmt::print(stderr, "  {}\n", d.format());
+}
+
+// "estimated 1.2 GiB of memory, about 14 s (budget 11.7 GiB)"
+std::string estimate_line(const pipeline::Model& m) {
+  return fmt::format("estimated {} (budget {})", m.estimate.summary(),
+                     pipeline::format_bytes(pipeline::memory_budget_bytes(m.resolved)));
+}
+
 void print_warnings(const std::vector<std::string>& ws) {
   for (const auto& w : ws) fmt::print(stderr, "railnoise: warning: {}\n", w);
 }
@@ -70,6 +83,18 @@ int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {
   return 0;
 }
 
+// Progress of a long stage on stderr once it has taken a second: "  harmonic solves  45.0 %  ...".
+std::function<void(double)> stage_progress(const std::string& stage) {
+  const auto t0 = std::chrono::steady_clock::now();
+  return [stage, t0](double frac) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (wall < 1.0) return;
+    const double left = frac > 0 ? wall * (1 - frac) / frac : 0;
+    fmt::print(stderr, "\r  {} {:5.1f} %  elapsed {:.1f} s, about {:.1f} s left   ", stage, 100 * frac, wall, left);
+    if (frac >= 1.0) fmt::print(stderr, "\n");
+  };
+}
+
 // Progress on stderr: the run's size once built, then a line that updates itself.
 pipeline::RunOptions run_progress(bool quiet, double& sim_time) {
   pipeline::RunOptions o;
@@ -77,11 +102,12 @@ pipeline::RunOptions run_progress(bool quiet, double& sim_time) {
     print_warnings(m.warnings);
     sim_time = m.settings.dt_s * m.settings.steps;
     if (quiet || m.frequency_domain()) return;
-    fmt::print(stderr, "railnoise: {}: {} steps of {:.3g} s ({} scheme), {} DOFs, {} rail elements\n",
+    fmt::print(stderr, "railnoise: {}: {} steps of {:.3g} s ({} scheme), {} DOFs, {} rail elements; {}\n",
                m.resolved.name, m.settings.steps, m.settings.dt_s, m.resolved.run.scheme, m.track->dof_count(),
-               m.track->element_count());
+               m.track->element_count(), estimate_line(m));
   };
   if (quiet) return o;
+  o.geometry_progress = stage_progress("contact geometry");
   o.message = [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", m); };
   o.progress = [&sim_time](double frac, double t, double wall) {
     if (wall < 1.0 && frac < 1.0) return;
@@ -126,9 +152,10 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
 int cmd_frf(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets) {
   const config::Case c = load_case(case_arg, sets);
   output::check_results_folder(pipeline::frf_directory(c, out));
-  const auto run = pipeline::frf(c);
+  const auto run = pipeline::frf(c, stage_progress("harmonic solves"));
   const auto& r = run.result;
   print_warnings(r.warnings);
+  fmt::print(stderr, "railnoise: {}: estimated {}\n", run.estimate.stage, run.estimate.summary());
   const std::string dir = pipeline::frf_directory(run.resolved, out);
   const auto files = pipeline::write_frf(run, dir);
   fmt::print("virtual hammer test, wheel removed: {:.0f} .. {:.0f} Hz in {:.0f} Hz steps, {} DOFs\n",
@@ -156,9 +183,15 @@ int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets)
     try {
       const auto m = pipeline::build(read.c);
       print_warnings(m.warnings);
-      fmt::print("{}: ok ({} steps of {:.3g} s, {} DOFs)\n", read.c.name, m.settings.steps, m.settings.dt_s,
-                 m.track->dof_count());
+      if (m.frequency_domain())
+        fmt::print("{}: ok (frequency domain, {} DOFs; {})\n", read.c.name, m.track->dof_count(), estimate_line(m));
+      else
+        fmt::print("{}: ok ({} steps of {:.3g} s, {} DOFs; {})\n", read.c.name, m.settings.steps, m.settings.dt_s,
+                   m.track->dof_count(), estimate_line(m));
       return 0;
+    } catch (const ResourceError& e) {
+      print_resource_error(e);
+      return 5;
     } catch (const InputError& e) {
       problems = e.diagnostics();
     }
@@ -274,6 +307,9 @@ int main(int argc, char** argv) {
       fmt::print("{}", config::case_format_reference());
       return 0;
     }
+  } catch (const ResourceError& e) {
+    print_resource_error(e);
+    return 5;
   } catch (const InputError& e) {
     print_diagnostics(e);
     return 2;

@@ -20,6 +20,7 @@ from . import _railnoise as _core
 
 __version__ = _core.__version__
 InputError = _core.InputError
+ResourceError = _core.ResourceError  # an InputError: the run is above run.max_memory
 NumericalError = _core.NumericalError
 IoError = _core.IoError
 Diagnostic = _core.Diagnostic
@@ -28,7 +29,7 @@ Solution = _core.Solution
 VibrationField = _core.VibrationField
 
 __all__ = ["Case", "load_case", "cases", "check", "build", "solve", "vibration_field", "sound", "run",
-           "RunResult", "Sound", "speed_study", "SpeedStudy", "frf", "analyze", "InputError", "NumericalError", "IoError",
+           "RunResult", "Sound", "speed_study", "SpeedStudy", "frf", "analyze", "InputError", "ResourceError", "NumericalError", "IoError",
            "Diagnostic", "Model", "Solution", "VibrationField", "case_format"]
 
 

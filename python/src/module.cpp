@@ -70,7 +70,7 @@ pipeline::Progress progress_of(const py::object& callback) {
 
 // ---- Errors ------------------------------------------------------------------------------------
 
-py::handle g_input_error, g_numerical_error, g_io_error;
+py::handle g_input_error, g_resource_error, g_numerical_error, g_io_error;
 
 void bind_errors(py::module_& m) {
   py::class_<Diagnostic>(m, "Diagnostic", "one problem with the input: where it is and which rule it breaks")
@@ -85,6 +85,10 @@ void bind_errors(py::module_& m) {
   g_input_error = PyErr_NewExceptionWithDoc("railnoise.InputError",
                                             "bad input; .diagnostics lists every problem (file, line, key, value, rule)",
                                             PyExc_ValueError, nullptr);
+  g_resource_error = PyErr_NewExceptionWithDoc("railnoise.ResourceError",
+                                               "the run needs more memory than its budget (run.max_memory); "
+                                               ".diagnostics names the keys that make it large",
+                                               g_input_error.ptr(), nullptr);
   g_numerical_error = PyErr_NewExceptionWithDoc("railnoise.NumericalError",
                                                 "a numerical failure that makes a result untrustworthy",
                                                 PyExc_ArithmeticError, nullptr);
@@ -92,14 +96,16 @@ void bind_errors(py::module_& m) {
                                          PyExc_OSError, nullptr);
   m.attr("IoError") = g_io_error;
   m.attr("InputError") = g_input_error;
+  m.attr("ResourceError") = g_resource_error;
   m.attr("NumericalError") = g_numerical_error;
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      py::object error = py::reinterpret_borrow<py::object>(g_input_error)(e.what());
+      const py::handle type = dynamic_cast<const ResourceError*>(&e) ? g_resource_error : g_input_error;
+      py::object error = py::reinterpret_borrow<py::object>(type)(e.what());
       error.attr("diagnostics") = py::cast(e.diagnostics());
-      PyErr_SetObject(g_input_error.ptr(), error.ptr());
+      PyErr_SetObject(type.ptr(), error.ptr());
     } catch (const NumericalError& e) {
       PyErr_SetString(g_numerical_error.ptr(), e.what());
     } catch (const IoError& e) {

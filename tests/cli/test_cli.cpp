@@ -5,11 +5,14 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <chrono>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -831,4 +834,142 @@ TEST_F(Cli, ValuesThatLookLikeAUnitMistakeAreWarned) {
   const auto a = run_cli({"check", "cases/wheel_flat_150kmh.toml", "--set", "vehicle.flats[0].angle=30"});
   EXPECT_EQ(a.rc, 0) << a.output;
   EXPECT_TRUE(contains(a.output, "vehicle.flats[0].angle = 30 rad is more than a full turn")) << a.output;
+}
+
+// ---- resources: an estimate before the run, a budget, exit code 5 --------------------------------
+
+// Runs railnoise in a child process; its exit code and peak resident memory (bytes) from wait4.
+struct MeasuredRun {
+  int rc = -1;
+  double peak_bytes = 0;
+  std::string output;
+};
+
+MeasuredRun run_measured(const std::vector<std::string>& args, const fs::path& log) {
+  MeasuredRun m;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<std::string> all{RAILNOISE_BINARY};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (!freopen(log.c_str(), "w", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  m.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  m.peak_bytes = 1024.0 * static_cast<double>(usage.ru_maxrss);  // Linux: kilobytes
+  m.output = read_text(log);
+  return m;
+}
+
+// "estimated 77 MiB of memory" -> bytes (check's ok line and run's size line).
+double estimated_bytes(const std::string& output) {
+  const std::regex re(R"(estimated ([0-9.]+) (MiB|GiB) of memory)");
+  std::smatch m;
+  if (!std::regex_search(output, m, re)) return 0;
+  return std::stod(m[1]) * (m[2] == "GiB" ? 1073741824.0 : 1048576.0);
+}
+
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+TEST_F(Cli, TheMemoryEstimateBoundsThePeakTheSystemMeasures) {
+  // Every bundled case as shipped (the study at its first speed) and a longer run of each scheme:
+  // the estimate must be on the high side of the operating system's peak resident memory, and
+  // within a factor of 2.5 of it.
+  const std::vector<std::vector<std::string>> runs{
+      {"cases/insulated_joint_100kmh.toml"},
+      {"cases/wheel_flat_150kmh.toml"},
+      {"cases/urban_rolling_noise.toml", "--set", "run.speeds=[]"},
+      {"cases/insulated_joint_100kmh.toml", "--set", "run.travel_distance=\"8 m\"", "--set",
+       "run.scheme=\"central_difference\""}};
+  for (const auto& r : runs) {
+    std::vector<std::string> check{"check"};
+    check.insert(check.end(), r.begin(), r.end());
+    const auto c = run_cli(check);
+    ASSERT_EQ(c.rc, 0) << c.output;
+    const double estimate = estimated_bytes(c.output);
+    ASSERT_GT(estimate, 0) << "no estimate in: " << c.output;
+    std::vector<std::string> args{"run"};
+    args.insert(args.end(), r.begin(), r.end());
+    for (const std::string a : {std::string("--quiet"), std::string("--out"), (dir_ / "out").string()}) args.push_back(a);
+    const auto m = run_measured(args, dir_ / "log.txt");
+    ASSERT_EQ(m.rc, 0) << m.output;
+    EXPECT_GE(estimate, m.peak_bytes) << fmt::format("{}: estimate {:.0f} MiB, measured {:.0f} MiB", r[0],
+                                                     estimate / 1048576, m.peak_bytes / 1048576);
+    EXPECT_LE(estimate, 2.5 * m.peak_bytes) << fmt::format("{}: estimate {:.0f} MiB, measured {:.0f} MiB", r[0],
+                                                           estimate / 1048576, m.peak_bytes / 1048576);
+  }
+}
+
+TEST_F(Cli, ARunAboveItsMemoryBudgetIsRefusedBeforeItStarts) {
+  // The issue's case: 1000 m at 150 km/h is 4.8 M steps recording 5000 field channels (about
+  // 370 GiB). check and run refuse it in a bounded time, with exit code 5 and the keys to change.
+  for (const std::string cmd : {"check", "run"}) {
+    CliResult r;
+    const double s = seconds_of([&] {
+      r = run_cli({cmd, "cases/wheel_flat_150kmh.toml", "--quiet", "--set", "run.travel_distance=\"1000 m\"",
+                   "--out", (dir_ / "big").string()});
+    });
+    if (cmd == "check") r = run_cli({cmd, "cases/wheel_flat_150kmh.toml", "--set", "run.travel_distance=\"1000 m\""});
+    EXPECT_EQ(r.rc, 5) << r.output;
+    EXPECT_LT(s, 20.0) << cmd;
+    for (const char* f : {"run.max_memory = \"auto\": the time-domain run needs", "GiB of memory, more than the budget",
+                          "4.80 M time steps", "run.travel_distance = \"1000 m\"", "output.sample_every",
+                          "sound.field_spacing", "sound.compare_without_flats", "raise run.max_memory"})
+      EXPECT_TRUE(contains(r.output, f)) << cmd << ": \"" << f << "\" missing in:\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "big"));
+  }
+  // A budget of the user's: the base case fits 1 GiB, not 1 MB; a budget that is not a size.
+  const auto p = write_case("base.toml", kBase);
+  EXPECT_EQ(run_cli({"check", p.string(), "--set", "run.max_memory=\"1 GiB\""}).rc, 0);
+  const auto small = run_cli({"check", p.string(), "--set", "run.max_memory=\"1 MB\""});
+  EXPECT_EQ(small.rc, 5) << small.output;
+  EXPECT_TRUE(contains(small.output, "--set: run.max_memory = \"1 MB\": the time-domain run needs")) << small.output;
+  const auto bad = check_fails(p, {"--set", "run.max_memory=\"8 gigs\""});
+  EXPECT_TRUE(contains(bad, "run.max_memory = \"8 gigs\": must be \"auto\" or a size with its unit")) << bad;
+}
+
+TEST_F(Cli, CheckAndRunStateTheEstimate) {
+  const auto p = write_case("base.toml", kBase);
+  const auto c = run_cli({"check", p.string()});
+  EXPECT_EQ(c.rc, 0) << c.output;
+  EXPECT_TRUE(std::regex_search(c.output, std::regex(R"(ok \(\d+ steps of .* DOFs; estimated \d+ MiB of memory, .*\(budget [0-9.]+ GiB\)\))")))
+      << c.output;
+  const auto r = run_cli({"run", p.string(), "--out", (dir_ / "o").string()});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(contains(r.output, "estimated")) << r.output;
+}
+
+TEST_F(Cli, AHammerTestWithAMillionFrequenciesIsRefusedAtOnce) {
+  CliResult r;
+  const double s = seconds_of([&] {
+    r = run_cli({"frf", "cases/wheel_flat_150kmh.toml", "--out", (dir_ / "f").string(), "--set",
+                 "frf.f_step=\"1e-6 Hz\""});
+  });
+  EXPECT_EQ(r.rc, 5) << r.output;
+  EXPECT_LT(s, 10.0);
+  EXPECT_TRUE(contains(r.output, "the virtual hammer test needs")) << r.output;
+  EXPECT_TRUE(contains(r.output, "frf.f_step = \"1e-6 Hz\"")) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "f"));
+}
+
+TEST_F(Cli, PositionsFarFromTheTrackAreErrors) {
+  const auto p = write_case("base.toml", kBase);
+  CliResult r;
+  const double s = seconds_of([&] { r = run_cli({"check", p.string(), "--set", "run.start_position=\"1e17 m\""}); });
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_LT(s, 10.0) << "hung in the geometry or the track layout";
+  EXPECT_TRUE(contains(r.output, "run.start_position = \"1e17 m\": is 1e+17 m from the track centre")) << r.output;
+  const auto f = run_cli({"frf", p.string(), "--out", (dir_ / "f").string(), "--set", "frf.points=[\"1000 m\"]"});
+  EXPECT_EQ(f.rc, 2) << f.output;
+  EXPECT_TRUE(contains(f.output, "frf.points = 1000 m: x = 1000 m is off the case's track")) << f.output;
 }

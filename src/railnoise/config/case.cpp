@@ -29,6 +29,10 @@ void visit(FieldVisitor& v, RunOptions& o) {
   v.text("scheme", o.scheme, {"newmark", "central_difference"},
          "time integration: newmark (average acceleration, unconditionally stable) or "
          "central_difference (explicit, lumped mass, seed 000's scheme)");
+  v.text("max_memory", o.max_memory, {},
+         "memory budget of a run, e.g. \"8 GiB\" or \"500 MB\"; auto = half of this machine's memory. "
+         "check and run estimate the peak memory and refuse a run above the budget (exit code 5), "
+         "naming the keys that make it large");
 }
 
 void visit(FieldVisitor& v, RailOptions& o) {

@@ -44,6 +44,7 @@ struct RunOptions {
   std::string scheme = "newmark";             // newmark | central_difference
   std::vector<double> speeds_m_per_s;         // speed study: one run per speed (empty: run.speed only)
   std::string domain = "time";                // time | frequency (rolling noise from roughness)
+  std::string max_memory = "auto";            // memory budget ("8 GiB"); auto: half the machine's
 };
 
 struct ProbeOptions {

@@ -35,6 +35,13 @@ class InputError : public std::runtime_error {
   std::vector<Diagnostic> diagnostics_;
 };
 
+// A run too large for its resource budget (run.max_memory): the diagnostics name the keys that
+// drive its size. An InputError (the input asks for it), with its own exit code (5).
+class ResourceError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 // A numerical condition that makes a result untrustworthy (unstable step, solver failure).
 class NumericalError : public std::runtime_error {
  public:

@@ -18,7 +18,8 @@ std::vector<double> receptance_peaks(const std::vector<double>& f, const std::ve
 
 std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T, double rail_loss_factor,
                                            const std::vector<double>& pts, const std::vector<std::string>& names,
-                                           const std::vector<double>& f_Hz) {
+                                           const std::vector<double>& f_Hz,
+                                           const std::function<void(double)>& progress) {
   std::vector<track::RailPoint> rp;
   for (double x : pts) rp.push_back(T.rail_point(x));
   SymmetricBandMatrix K_imag = T.rail_stiffness();
@@ -32,8 +33,10 @@ std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T, double rail_
 
   const int n = T.dof_count();
   std::vector<std::complex<double>> b(n);
-  for (double f : f_Hz) {
-    const double w = 2 * std::numbers::pi * f;
+  const std::size_t report_every = std::max<std::size_t>(1, f_Hz.size() / 100);
+  for (std::size_t k = 0; k < f_Hz.size(); ++k) {
+    if (progress && k % report_every == 0) progress(static_cast<double>(k) / static_cast<double>(f_Hz.size()));
+    const double w = 2 * std::numbers::pi * f_Hz[k];
     ComplexBandSolver solver(T.stiffness(), T.damping(), T.mass(), w, &K_imag);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       std::fill(b.begin(), b.end(), 0.0);
@@ -49,6 +52,7 @@ std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T, double rail_
       }
     }
   }
+  if (progress) progress(1.0);
   return curves;
 }
 

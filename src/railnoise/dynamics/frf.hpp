@@ -4,6 +4,7 @@
 #pragma once
 
 #include <complex>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,10 +37,11 @@ struct FrfResult {
 
 // Receptances of the track (wheel removed) driven at each point in turn, with the response at
 // every point (point and transfer receptances), at the frequencies f_Hz; the rail's material loss
-// factor as hysteretic damping i eta K_rail.
+// factor as hysteretic damping i eta K_rail. progress(fraction done) every 1 % of the frequencies.
 std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T, double rail_loss_factor,
                                            const std::vector<double>& points_m, const std::vector<std::string>& names,
-                                           const std::vector<double>& f_Hz);
+                                           const std::vector<double>& f_Hz,
+                                           const std::function<void(double)>& progress = {});
 
 // Local maxima of |H| (interior points higher than both neighbours).
 std::vector<double> receptance_peaks(const std::vector<double>& f, const std::vector<std::complex<double>>& H);

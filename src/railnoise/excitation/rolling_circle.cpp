@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "railnoise/excitation/rolling_circle.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -13,7 +14,10 @@ RollingCircle::RollingCircle(const RailSurface& rail, const WheelSurface& wheel,
   // total height range of both surfaces: |x - X| <= sqrt(2 R range), plus half the widest gap.
   const double R = wheel.radius();
   const double range = rail.max_height_range() + wheel.max_reduction();
-  window_ = std::sqrt(2.0 * R * range) + 0.5 * rail.max_gap() + 4.0 * ds_;
+  // Bounded for any input: wheel points beyond a quarter turn (|s - s_bottom| > pi R / 2) and rail
+  // points farther than R from the centre can never be the contact, so the window never needs to
+  // exceed 1.6 R (the search then costs at most 2 x 1.6 R / resolution candidates per position).
+  window_ = std::min(std::sqrt(2.0 * R * range) + 0.5 * rail.max_gap(), 1.6 * R) + 4.0 * ds_;
 }
 
 ContactGeometry RollingCircle::at(double X) const {
@@ -65,15 +69,19 @@ ContactGeometry RollingCircle::at(double X) const {
   return {R - best, best_x};
 }
 
-Trajectory sample_trajectory(const RollingCircle& rc, double X0, double dX, std::size_t count) {
+Trajectory sample_trajectory(const RollingCircle& rc, double X0, double dX, std::size_t count,
+                             const std::function<void(double)>& progress) {
   Trajectory t;
   t.drop_m.resize(count);
   t.contact_x_m.resize(count);
+  const std::size_t report_every = std::max<std::size_t>(1, count / 100);
   for (std::size_t n = 0; n < count; ++n) {
+    if (progress && n % report_every == 0) progress(static_cast<double>(n) / static_cast<double>(count));
     const auto g = rc.at(X0 + dX * static_cast<double>(n));
     t.drop_m[n] = g.drop_m;
     t.contact_x_m[n] = g.contact_x_m;
   }
+  if (progress) progress(1.0);
   return t;
 }
 

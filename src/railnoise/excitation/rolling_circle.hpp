@@ -5,6 +5,7 @@
 // narrower than its curvature; a new flat gives a cusp.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "railnoise/excitation/surfaces.hpp"
@@ -39,6 +40,8 @@ struct Trajectory {
   std::vector<double> drop_m;
   std::vector<double> contact_x_m;
 };
-Trajectory sample_trajectory(const RollingCircle& rc, double X0, double dX, std::size_t count);
+// progress(fraction done) every 1 % of the positions (long runs over rough or defective surfaces).
+Trajectory sample_trajectory(const RollingCircle& rc, double X0, double dX, std::size_t count,
+                             const std::function<void(double)>& progress = {});
 
 }  // namespace railnoise::excitation

@@ -9,6 +9,7 @@
 
 #include "railnoise/pipeline/pipeline.hpp"
 #include "railnoise/track/rail_section.hpp"
+#include "railnoise/vehicle/vehicle_model.hpp"
 
 namespace railnoise::pipeline {
 
@@ -57,12 +58,30 @@ void add_resonances(const config::Case& c, const track::RailSection& rail, const
     r.resonances.push_back({"pinned-pinned", f_pp, nearest(r.peaks_mid_span_Hz, f_pp), names[1]});
 }
 
-FrfRun frf_located(const config::Case& input) {
+// A hammer test of the case's track: its points within 10 m of the stretch the case's run travels
+// (where its joint, support overrides and probes are); far beyond it the track would be a
+// different, needlessly long model.
+void check_points_on_track(const config::Case& c) {
+  const auto v = vehicle::build_vehicle(c.vehicle, 9.81);
+  const double offset_max = *std::max_element(v.wheel_offset_m.begin(), v.wheel_offset_m.end());
+  const double lo = c.run.start_position_m - offset_max - 10.0, hi = c.run.start_position_m + c.run.travel_distance_m + 10.0;
+  std::vector<Diagnostic> problems;
+  for (double x : c.frf.points_m)
+    if (x < lo || x > hi)
+      problems.push_back(at_key(c, "frf.points", fmt::format("x = {:.4g} m is off the case's track: a hammer test point "
+                                                             "must lie within {:.4g} .. {:.4g} m (the stretch the run "
+                                                             "travels, and 10 m either side)", x, lo, hi),
+                                fmt::format("{:.6g} m", x)));
+  if (!problems.empty()) throw InputError(problems);
+}
+
+FrfRun frf_located(const config::Case& input, const std::function<void(double)>& progress) {
   if (auto problems = validate_case(input); !problems.empty()) throw InputError(problems);
   FrfRun run;
   run.resolved = input;
   config::Case& c = run.resolved;
   auto& r = run.result;
+  check_points_on_track(c);
   std::vector<double> pts;
   std::vector<std::string> names;
   choose_points(c, pts, names);
@@ -75,8 +94,11 @@ FrfRun frf_located(const config::Case& input) {
   r.dofs = T.dof_count();
   r.element_length_m = T.max_element_length();
   r.track_length_m = T.x_max() - T.x_min();
-  for (double f = c.frf.f_min_Hz; f <= c.frf.f_max_Hz * (1 + 1e-12); f += c.frf.f_step_Hz) r.f_Hz.push_back(f);
-  r.curves = dynamics::harmonic_receptances(T, tb.rail.loss_factor, pts, names, r.f_Hz);
+  const double count = std::floor((c.frf.f_max_Hz - c.frf.f_min_Hz) / c.frf.f_step_Hz * (1 + 1e-12)) + 1;
+  run.estimate = estimate_frf(c, {count, r.dofs, T.stiffness().half_bandwidth(), pts.size() * pts.size()});
+  check_budget(c, run.estimate);
+  for (double k = 0; k < count; ++k) r.f_Hz.push_back(c.frf.f_min_Hz + k * c.frf.f_step_Hz);
+  r.curves = dynamics::harmonic_receptances(T, tb.rail.loss_factor, pts, names, r.f_Hz, progress);
   r.peaks_above_sleeper_Hz = dynamics::receptance_peaks(r.f_Hz, r.curves[0].receptance);
   if (r.curves.size() > 1 && pts.size() > 1) r.peaks_mid_span_Hz = dynamics::receptance_peaks(r.f_Hz, r.curves[1].receptance);
   add_resonances(c, tb.rail, names, r);
@@ -85,9 +107,11 @@ FrfRun frf_located(const config::Case& input) {
 
 }  // namespace
 
-FrfRun frf(const config::Case& c) {
+FrfRun frf(const config::Case& c, const std::function<void(double)>& progress) {
   try {
-    return frf_located(c);
+    return frf_located(c, progress);
+  } catch (const ResourceError& e) {
+    throw ResourceError(config::with_locations(c, e).diagnostics());
   } catch (const InputError& e) {
     throw config::with_locations(c, e);
   }

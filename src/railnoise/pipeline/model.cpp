@@ -9,6 +9,7 @@
 
 #include "railnoise/excitation/rolling_circle.hpp"
 #include "railnoise/pipeline/surfaces.hpp"
+#include "railnoise/signal/bands.hpp"
 #include "railnoise/track/rail_section.hpp"
 
 namespace railnoise::pipeline {
@@ -62,7 +63,8 @@ double choose_time_step(Model& m, bool explicit_scheme) {
 }
 
 // Solver settings and the trajectory of each wheel at every time step (time domain).
-void build_settings_and_trajectories(Model& m, bool explicit_scheme, double dt) {
+void build_settings_and_trajectories(Model& m, bool explicit_scheme, double dt,
+                                     const std::function<void(double)>& progress) {
   const Case& c = m.resolved;
   auto& S = m.settings;
   S.scheme = explicit_scheme ? dynamics::Scheme::CentralDifference : dynamics::Scheme::Newmark;
@@ -72,10 +74,13 @@ void build_settings_and_trajectories(Model& m, bool explicit_scheme, double dt) 
   S.steps = static_cast<std::size_t>(std::ceil(c.run.travel_distance_m / (c.run.speed_m_per_s * dt) - 1e-9));
   S.record_every = c.output.sample_every;
   if (m.frequency_domain()) return;
-  for (std::size_t w = 0; w < m.vehicle.wheel_dofs.size(); ++w) {
+  const std::size_t wheels = m.vehicle.wheel_dofs.size();
+  for (std::size_t w = 0; w < wheels; ++w) {
     excitation::RollingCircle rc(m.rail_surface, m.wheel_surfaces[w], c.vehicle.flat_reference_x_m);
-    m.interaction.trajectories.push_back(excitation::sample_trajectory(
-        rc, c.run.start_position_m - m.vehicle.wheel_offset_m[w], c.run.speed_m_per_s * dt, S.steps + 1));
+    auto wheel_progress = [&](double f) { progress((static_cast<double>(w) + f) / static_cast<double>(wheels)); };
+    m.interaction.trajectories.push_back(
+        excitation::sample_trajectory(rc, c.run.start_position_m - m.vehicle.wheel_offset_m[w], c.run.speed_m_per_s * dt,
+                                      S.steps + 1, progress ? std::function<void(double)>(wheel_progress) : nullptr));
   }
 }
 
@@ -122,7 +127,35 @@ void build_probes_and_field(Model& m) {
   }
 }
 
-Model build_located(const Case& input) {
+// The run's size, before the trajectories and the recorder allocate anything.
+ResourceEstimate estimate_resources(const Model& m, bool explicit_scheme, double dt) {
+  const Case& c = m.resolved;
+  const auto& T = *m.track;
+  const std::size_t sleepers = T.layout().supports.size();
+  if (m.frequency_domain()) {
+    FrequencyDomainSize n;
+    n.dofs = T.dof_count();
+    n.half_bandwidth = T.stiffness().half_bandwidth();
+    n.bands = signal::make_band_set(signal::BandKind::third_octave, 50.0, c.run.max_frequency_Hz).size();
+    n.field_points = m.interaction.field_rail_x_m.size() + sleepers + m.vehicle.wheel_dofs.size();
+    return estimate_frequency_domain(c, n);
+  }
+  TimeDomainSize n;
+  n.steps = std::ceil(c.run.travel_distance_m / (c.run.speed_m_per_s * dt) - 1e-9);
+  n.record_every = c.output.sample_every;
+  n.time_step_s = dt;
+  n.explicit_scheme = explicit_scheme;
+  n.dofs = T.dof_count();
+  n.half_bandwidth = T.stiffness().half_bandwidth();
+  n.wheels = m.vehicle.wheel_dofs.size();
+  n.probes = m.interaction.probes.size();
+  n.field_rail_points = m.interaction.field_rail_x_m.size();
+  n.field_sleepers = m.interaction.field_sleepers ? sleepers : 0;
+  n.second_run = c.sound.enabled && c.sound.compare_without_flats && !c.vehicle.flats.empty();
+  return estimate_time_domain(c, n);
+}
+
+Model build_located(const Case& input, const std::function<void(double)>& geometry_progress) {
   if (auto problems = validate_case(input); !problems.empty()) throw InputError(problems);
   Model m;
   m.resolved = input;
@@ -154,8 +187,10 @@ Model build_located(const Case& input) {
   add_wheel_surfaces(m);
 
   const double dt = choose_time_step(m, explicit_scheme);
-  build_settings_and_trajectories(m, explicit_scheme, dt);
   build_probes_and_field(m);
+  m.estimate = estimate_resources(m, explicit_scheme, dt);
+  check_budget(c, m.estimate);
+  build_settings_and_trajectories(m, explicit_scheme, dt, geometry_progress);
   m.interaction.track = m.track.get();
   m.interaction.vehicle = &m.vehicle;
   return m;
@@ -178,18 +213,21 @@ Model& Model::operator=(Model&& o) noexcept {
   stable_time_step_s = o.stable_time_step_s;
   bending_wavelength_at_max_frequency_m = o.bending_wavelength_at_max_frequency_m;
   warnings = std::move(o.warnings);
+  estimate = std::move(o.estimate);
   id = o.id;
   interaction.track = track.get();
   interaction.vehicle = &vehicle;
   return *this;
 }
 
-Model build(const Case& c) {
+Model build(const Case& c, const std::function<void(double)>& geometry_progress) {
   static std::atomic<std::uint64_t> next_id{1};
   try {
-    Model m = build_located(c);
+    Model m = build_located(c, geometry_progress);
     m.id = next_id++;
     return m;
+  } catch (const ResourceError& e) {
+    throw ResourceError(config::with_locations(c, e).diagnostics());
   } catch (const InputError& e) {
     throw config::with_locations(c, e);
   }

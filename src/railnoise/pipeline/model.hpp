@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@
 #include "railnoise/core/error.hpp"
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/excitation/surfaces.hpp"
+#include "railnoise/pipeline/resources.hpp"
 #include "railnoise/roughness/contact_filter.hpp"
 #include "railnoise/roughness/spectrum.hpp"
 #include "railnoise/track/fe_track.hpp"
@@ -40,6 +42,7 @@ struct Model {
   double stable_time_step_s = 0;  // central difference only (0 for newmark)
   double bending_wavelength_at_max_frequency_m = 0;
   std::vector<std::string> warnings;
+  ResourceEstimate estimate;  // memory and time the solve and the sound stage will take
   std::uint64_t id = 0;  // unique per build: a Solution records the model it came from
 
   Model() = default;
@@ -53,8 +56,10 @@ struct Model {
   double static_wheel_load_N() const { return vehicle.total_weight_N() / vehicle.wheel_dofs.size(); }
 };
 
-// Builds everything; throws InputError with all problems (file, line, key, value, rule).
-Model build(const config::Case& c);
+// Builds everything; throws InputError with all problems (file, line, key, value, rule), and a
+// ResourceError when the run's estimate exceeds run.max_memory (before anything large is
+// allocated). geometry_progress(fraction) follows the rolling-circle precomputation of long runs.
+Model build(const config::Case& c, const std::function<void(double)>& geometry_progress = {});
 
 // Cross-field checks; all problems at once (railnoise check).
 std::vector<Diagnostic> validate_case(const config::Case& c);

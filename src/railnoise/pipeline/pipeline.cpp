@@ -93,7 +93,7 @@ RunResult run(const config::Case& c, const RunOptions& o) {
 
 RunResult run_with_spectra(const config::Case& c, const RunOptions& o, std::optional<CaseSpectra>* spectra) {
   const auto t0 = std::chrono::steady_clock::now();
-  RunResult r{build(c), {}, {}, {}, {}, {}, 0};
+  RunResult r{build(c, o.geometry_progress), {}, {}, {}, {}, {}, 0};
   r.warnings = r.model.warnings;
   if (o.built) o.built(r.model);
   r.solution = solve(r.model, o.progress, spectra);

@@ -34,6 +34,7 @@ struct RunOptions {
   Progress progress;                                   // time-domain solver progress
   std::function<void(const std::string&)> message;     // notes for the user (e.g. a second run)
   std::function<void(const Model&)> built;             // after build, before solve (warnings, sizes)
+  std::function<void(double)> geometry_progress;       // rolling-circle precomputation (fraction)
 };
 
 // Stage 2: the solver's result, by domain.
@@ -104,8 +105,11 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
 struct FrfRun {
   config::Case resolved;
   dynamics::FrfResult result;
+  ResourceEstimate estimate;  // memory and time of the harmonic solves
 };
-FrfRun frf(const config::Case& c);
+// progress(fraction of the frequencies done). A ResourceError above run.max_memory; an InputError
+// for a point off the case's track (more than 10 m beyond the stretch its run travels).
+FrfRun frf(const config::Case& c, const std::function<void(double)>& progress = {});
 // The hammer test's folder: --out, else the run's results folder with "-frf" (so that frf and run
 // never write into one folder).
 std::string frf_directory(const config::Case& c, const std::string& out_option = "");

@@ -124,6 +124,28 @@ void check_sizes(const Case& c, std::vector<Diagnostic>& p) {
                        fmt::format("needs {:.3g} time steps (more than 2e7): shorten the travel, raise "
                                    "the speed or lower max_frequency", steps)));
   if (c.frf.f_max_Hz <= c.frf.f_min_Hz) p.push_back(at_key(c, "frf.f_max", "must be above frf.f_min"));
+  if (c.run.max_memory != "auto" && !parse_memory_size(c.run.max_memory))
+    p.push_back(at_key(c, "run.max_memory", "must be \"auto\" or a size with its unit, e.g. \"8 GiB\", \"500 MB\" "
+                                            "(B, kB, MB, GB, TB, KiB, MiB, GiB, TiB)"));
+}
+
+// Positions are measured from the track centre (the joint) at x = 0; a model spans a few km at
+// most. Far larger values are a unit or sign slip, and would exhaust the floating-point
+// resolution of the time stepping (x + dx == x).
+void check_positions(const Case& c, std::vector<Diagnostic>& p) {
+  constexpr double kMaxPosition = 1e4;
+  auto check = [&](const std::string& key, double x, const std::string& value = "") {
+    if (std::abs(x) > kMaxPosition)
+      p.push_back(at_key(c, key, fmt::format("is {:.4g} m from the track centre (x = 0), more than the {:.0f} km a "
+                                             "model can span: positions are measured from the joint / track centre",
+                                             x, kMaxPosition / 1e3), value));
+  };
+  check("run.start_position", c.run.start_position_m);
+  check("track.sleeper_offset", c.track.sleeper_offset_m);
+  check("track.joint.position", c.track.joint.position_m);
+  check("vehicle.flat_reference_x", c.vehicle.flat_reference_x_m);
+  for (std::size_t i = 0; i < c.output.probes.size(); ++i) check(fmt::format("output.probes[{}].x", i), c.output.probes[i].x_m);
+  for (std::size_t i = 0; i < c.frf.points_m.size(); ++i) check("frf.points", c.frf.points_m[i], fmt::format("{:.6g} m", c.frf.points_m[i]));
 }
 
 // A user rail section for the 2D BEM: same number of y and z, a valid polygon.
@@ -197,6 +219,7 @@ std::vector<Diagnostic> validate_case(const Case& c) {
   check_vehicle(c, p);
   check_probes(c, p);
   check_sizes(c, p);
+  check_positions(c, p);
   check_rail_section_polygon(c, p);
   check_files(c, p);
   return p;
