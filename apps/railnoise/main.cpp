@@ -72,6 +72,7 @@ void print_warnings(const std::vector<std::string>& ws) {
 int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {
   const std::string dir = pipeline::results_directory(c, out);
   output::check_results_folder(dir);
+  const output::FolderLock lock(dir);  // the whole study: no second run into this folder meanwhile
   pipeline::RunOptions o;
   if (!quiet) o.message = [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", m); };
   o.built = [](const pipeline::Model& m) { print_warnings(m.warnings); };
@@ -129,6 +130,7 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
   const config::Case c = load_case(case_arg, sets);
   if (!c.run.speeds_m_per_s.empty()) return cmd_speed_study(c, out, quiet);
   output::check_results_folder(pipeline::results_directory(c, out));
+  const output::FolderLock lock(pipeline::results_directory(c, out));
   double sim_time = 0;
   const auto r = pipeline::run(c, run_progress(quiet, sim_time));
   if (r.sound) print_warnings(r.sound->warnings);
@@ -152,6 +154,7 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
 int cmd_frf(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets) {
   const config::Case c = load_case(case_arg, sets);
   output::check_results_folder(pipeline::frf_directory(c, out));
+  const output::FolderLock lock(pipeline::frf_directory(c, out));
   const auto run = pipeline::frf(c, stage_progress("harmonic solves"));
   const auto& r = run.result;
   print_warnings(r.warnings);

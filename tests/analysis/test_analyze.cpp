@@ -298,6 +298,7 @@ TEST(AnalyzeErrors, BadWavFilesAreRefused) {
       {"float16.wav", wav_bytes(3, 1, 8000, 16, 100, 100), {"unsupported WAV format", "16-bit float"}},
       {"truncated.wav", wav_bytes(1, 1, 8000, 16, 100, 4000), {"truncated"}},
       {"nodata.wav", wav_bytes(1, 1, 8000, 16, 0, 0), {"no samples"}},
+      {"ghz.wav", wav_bytes(1, 1, 4294967295u, 16, 100, 100), {"sampling rate of 4294967295 Hz", "damaged"}},
       {"notriff.wav", std::string("RIFX....WAVEjunk"), {"not a WAV file"}},
       {"zero.wav", std::string(), {"empty"}},
   };

@@ -274,3 +274,26 @@ TEST(AnalyzeCli, BadInputExitsWithCodeTwoAndNamesTheFile) {
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_NE(r.output.find(wav.string()), std::string::npos) << r.output;
 }
+
+TEST(AnalyzeCli, TwoInputsOfTheSameNameNeverShareAResultsFolder) {
+  const auto dir = scratch_dir("collide");
+  for (const char* sub : {"a", "b"}) {
+    fs::create_directories(dir / sub);
+    std::ofstream out(dir / sub / "x.csv");
+    out << "t_s,a_m_per_s2\n";
+    for (int i = 0; i < 64; ++i) out << i * 1e-3 << "," << (sub[0] == 'a' ? 1.0 : 2.0) * std::sin(0.3 * i) << "\n";
+  }
+  const fs::path here = fs::current_path();
+  fs::current_path(dir);  // the default folder is results/<stem>-analysis, relative to where it runs
+  const auto ra = run_railnoise({"analyze", "a/x.csv"});
+  const auto rb = run_railnoise({"analyze", "b/x.csv"});
+  const auto ra2 = run_railnoise({"analyze", "a/x.csv"});
+  fs::current_path(here);
+  EXPECT_EQ(ra.rc, 0) << ra.output;
+  EXPECT_NE(ra.output.find("results in results/x-analysis/"), std::string::npos) << ra.output;
+  EXPECT_EQ(rb.rc, 0) << rb.output;
+  EXPECT_NE(rb.output.find("results in results/x-analysis-2/"), std::string::npos) << rb.output;
+  EXPECT_NE(ra2.output.find("results in results/x-analysis/"), std::string::npos) << "the same input replaces its own";
+  EXPECT_NE(slurp(dir / "results/x-analysis/summary.json").find("\"a/x.csv\""), std::string::npos);
+  EXPECT_NE(slurp(dir / "results/x-analysis-2/summary.json").find("\"b/x.csv\""), std::string::npos);
+}

@@ -791,9 +791,18 @@ TEST(CliStudy, AFailingSpeedStudyPointIsNamed) {
                           "run.domain=\"frequency\"", "--set", "run.speeds=[\"120 km/h\", \"0.001 km/h\"]"});
   EXPECT_EQ(r.rc, 2) << r.output;
   EXPECT_TRUE(contains(r.output, "speed study, point 0.001 km/h: needs")) << r.output;
-  EXPECT_FALSE(fs::exists(out)) << "a failed study leaves no folder";
+  EXPECT_FALSE(fs::exists(out)) << "a failed study leaves no results folder";
+  // The finished point is kept, with what failed and how to run the rest.
+  const fs::path kept = out.string() + ".incomplete";
+  EXPECT_TRUE(contains(r.output, "(the 1 finished point(s) are kept in " + kept.string() + "/")) << r.output;
+  EXPECT_TRUE(fs::exists(kept / "speed_120kmh" / "summary.json"));
+  const auto status = nlohmann::json::parse(read_text(kept / "study_status.json"));
+  EXPECT_EQ(status["finished_km_per_h"], nlohmann::json::array({120.0}));
+  EXPECT_EQ(status["failed_km_per_h"].get<double>(), 0.001);
+  EXPECT_EQ(status["rerun_the_rest"].get<std::string>(), "--set 'run.speeds=[\"0.001 km/h\"]'");
   std::error_code ec;
   fs::remove_all(out, ec);
+  fs::remove_all(kept, ec);
 }
 
 TEST_F(Cli, MessagesBlameTheRightKey) {
@@ -972,4 +981,29 @@ TEST_F(Cli, PositionsFarFromTheTrackAreErrors) {
   const auto f = run_cli({"frf", p.string(), "--out", (dir_ / "f").string(), "--set", "frf.points=[\"1000 m\"]"});
   EXPECT_EQ(f.rc, 2) << f.output;
   EXPECT_TRUE(contains(f.output, "frf.points = 1000 m: x = 1000 m is off the case's track")) << f.output;
+}
+
+// ---- one run at a time into a results folder ---------------------------------------------------
+
+TEST_F(Cli, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
+  const fs::path out = dir_ / "shared";
+  const fs::path lock = dir_ / ".shared.lock";
+  // The first run (about 3 s) in the background; the second starts once the first holds the lock.
+  const std::string first = fmt::format("{} run cases/insulated_joint_100kmh.toml --quiet --out {} > {} 2>&1 &",
+                                        shell_quote(RAILNOISE_BINARY), shell_quote(out.string()),
+                                        shell_quote((dir_ / "first.log").string()));
+  ASSERT_EQ(std::system(first.c_str()), 0);
+  for (int i = 0; i < 100 && !fs::exists(lock); ++i) usleep(50000);
+  ASSERT_TRUE(fs::exists(lock)) << "the first run took no lock";
+  const auto second = run_cli({"run", "cases/insulated_joint_100kmh.toml", "--quiet", "--out", out.string()});
+  EXPECT_EQ(second.rc, 4) << second.output;
+  EXPECT_TRUE(contains(second.output, out.string() + ": another railnoise run (process ")) << second.output;
+  EXPECT_TRUE(contains(second.output, "is writing this results folder")) << second.output;
+  const auto frf = run_cli({"frf", "cases/insulated_joint_100kmh.toml", "--out", out.string()});
+  EXPECT_EQ(frf.rc, 4) << frf.output;
+  // The first run finishes, writes its results and releases the lock (the file goes with it).
+  for (int i = 0; i < 600 && fs::exists(lock); ++i) usleep(50000);
+  EXPECT_FALSE(fs::exists(lock));
+  EXPECT_TRUE(fs::exists(out / "summary.json")) << read_text(dir_ / "first.log");
+  EXPECT_EQ(run_cli({"check", "cases/insulated_joint_100kmh.toml"}).rc, 0);
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "railnoise/analysis/wav.hpp"
 #include "railnoise/core/csv.hpp"
@@ -472,8 +473,29 @@ std::vector<std::string> write_analysis(const std::string& final_dir, const Anal
   return files;
 }
 
+namespace {
+
+// Whether the analysis folder `dir` was made from the file `input_path` (its summary.json names it).
+bool analysis_of(const fs::path& dir, const std::string& input_path) {
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || !j.contains("input") || !j["input"].contains("path") || !j["input"]["path"].is_string())
+    return false;
+  std::error_code ec;
+  return fs::equivalent(fs::path(j["input"]["path"].get<std::string>()), fs::path(input_path), ec);
+}
+
+}  // namespace
+
 std::string default_analysis_directory(const std::string& input_path) {
-  return "results/" + fs::path(input_path).stem().string() + "-analysis";
+  // results/<stem>-analysis, unless that holds the analysis of another file of the same name
+  // (a/x.wav and b/x.wav): then results/<stem>-analysis-2, -3, ...
+  const std::string base = "results/" + fs::path(input_path).stem().string() + "-analysis";
+  for (int n = 1;; ++n) {
+    const std::string dir = n == 1 ? base : fmt::format("{}-{}", base, n);
+    std::error_code ec;
+    if (!fs::exists(dir, ec) || analysis_of(dir, input_path)) return dir;
+  }
 }
 
 }  // namespace railnoise::analysis

@@ -104,7 +104,8 @@ nlohmann::json analysis_summary(const Analysis& a, const std::vector<std::string
 // into dir; returns the names written.
 std::vector<std::string> write_analysis(const std::string& dir, const Analysis& a);
 
-// results/<input file stem>-analysis
+// results/<input file stem>-analysis, or -analysis-2, -3, ... when that folder holds the analysis
+// of another file of the same name: two inputs never overwrite each other's results.
 std::string default_analysis_directory(const std::string& input_path);
 
 }  // namespace railnoise::analysis

@@ -118,6 +118,11 @@ void check_layout(const std::string& path, const WavLayout& l) {
     fail(path, fmt::format("unsupported WAV format: {}-bit float (railnoise reads 32 and 64-bit float)", bits));
   if (channels == 0) fail(path, "the WAV file declares 0 channels");
   if (l.rate == 0) fail(path, "the WAV file declares a sampling rate of 0 Hz");
+  // Sound and vibration recorders sample at up to a few hundred kHz (acoustic emission systems at
+  // a few MHz); a rate above 10 MHz in a header is damage, not a recording.
+  if (l.rate > 10'000'000)
+    fail(path, fmt::format("the WAV file declares a sampling rate of {} Hz, above the 10 MHz of any sound or "
+                           "vibration recorder: the header is damaged", l.rate));
   const std::size_t bytes_per_sample = bits / 8u;
   if (block_align != channels * bytes_per_sample)
     fail(path, fmt::format("inconsistent WAV header: block align {} for {} channels of {} bits", block_align,

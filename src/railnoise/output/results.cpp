@@ -60,7 +60,8 @@ void check_replaceable(const fs::path& target) {
   if (!fs::is_directory(target, ec))
     throw IoError(fmt::format("{}: exists and is not a folder: give another results folder", target.string()));
   if (fs::is_empty(target, ec)) return;
-  for (const char* marker : {"summary.json", "case.resolved.toml", "frf_summary.json", "speed_study.json", "levels.csv"})
+  for (const char* marker : {"summary.json", "case.resolved.toml", "frf_summary.json", "speed_study.json", "levels.csv",
+                             "study_status.json"})
     if (fs::exists(target / marker, ec)) return;
   throw IoError(fmt::format("{}: exists and does not look like a railnoise results folder (no summary.json or "
                             "case.resolved.toml); railnoise replaces its results folder as a whole, so give another "
@@ -73,7 +74,7 @@ std::string sibling(const fs::path& target, const char* what) {
 
 }  // namespace
 
-StagedFolder::StagedFolder(const std::string& target) {
+StagedFolder::StagedFolder(const std::string& target) : lock_(target) {
   const fs::path t = normalised(target);
   check_replaceable(t);
   target_ = t.string();
@@ -108,6 +109,16 @@ void StagedFolder::commit() {
   }
   committed_ = true;
   if (had) fs::remove_all(old, ec);
+}
+
+void StagedFolder::keep_as(const std::string& path) {
+  const fs::path k = normalised(path);
+  check_replaceable(k);
+  std::error_code ec;
+  fs::remove_all(k, ec);
+  fs::rename(staging_, k, ec);
+  if (ec) throw IoError(fmt::format("{}: cannot keep the partial results there: {}", k.string(), ec.message()));
+  committed_ = true;
 }
 
 void check_results_folder(const std::string& dir) {

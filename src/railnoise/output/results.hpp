@@ -7,6 +7,7 @@
 
 #include "railnoise/dynamics/frf.hpp"
 #include "railnoise/dynamics/interaction.hpp"
+#include "railnoise/output/folder_lock.hpp"
 
 namespace railnoise::output {
 
@@ -16,7 +17,8 @@ void write_file_atomic(const std::string& path, const std::string& content);
 // (".<name>.partial-<pid>"), which takes its place only when every file is written. A failed or
 // interrupted write leaves the old folder as it was; no file of an earlier run survives a new one.
 // Only a folder that is empty or holds railnoise results (summary.json, case.resolved.toml,
-// frf_summary.json, speed_study.json, levels.csv) is replaced; anything else is an IoError.
+// frf_summary.json, speed_study.json, levels.csv) is replaced; anything else is an IoError. The
+// folder is locked (FolderLock) from construction to destruction.
 class StagedFolder {
  public:
   explicit StagedFolder(const std::string& target);
@@ -25,8 +27,12 @@ class StagedFolder {
   StagedFolder& operator=(const StagedFolder&) = delete;
   const std::string& path() const { return staging_; }  // write the files here
   void commit();                                        // swap the staging folder in
+  // Puts what was written so far at `path` instead of the target (a failed study keeps its
+  // finished points there); an earlier folder at `path` is replaced if it holds railnoise results.
+  void keep_as(const std::string& path);
 
  private:
+  FolderLock lock_;
   std::string target_, staging_;
   bool committed_ = false;
 };

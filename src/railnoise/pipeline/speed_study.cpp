@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The speed study of a case (seed 002): one run per speed of run.speeds, then the fits.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <optional>
@@ -12,9 +15,12 @@ namespace railnoise::pipeline {
 
 namespace {
 
+double kmh_value(double v) { return std::round(v * 36e3) / 1e4; }  // m/s -> km/h, to 1e-4
+std::string kmh(double v) { return fmt::format("{:g} km/h", kmh_value(v)); }
+
 // One point of the study; its errors say which point failed.
 RunResult run_point(const config::Case& c, const RunOptions& o, std::optional<CaseSpectra>& spectra, double v) {
-  const std::string point = fmt::format("speed study, point {:g} km/h", std::round(v * 36e3) / 1e4);
+  const std::string point = "speed study, point " + kmh(v);
   try {
     return run_with_spectra(c, o, &spectra);
   } catch (const InputError& e) {
@@ -24,6 +30,31 @@ RunResult run_point(const config::Case& c, const RunOptions& o, std::optional<Ca
   } catch (const NumericalError& e) {
     throw NumericalError(point + ": " + e.what());
   }
+}
+
+
+// A failed study keeps its finished points in <dir>.incomplete/ with study_status.json: which
+// speeds finished, which failed and why, and the override that runs the rest. Returns the note
+// for the error message ("" when nothing finished or there is no folder).
+std::string keep_finished_points(output::StagedFolder* folder, const std::string& dir, const config::Case& c,
+                                 const study::SpeedStudy& st, const std::string& error) {
+  if (!folder || st.points.empty()) return "";
+  nlohmann::json status;
+  std::vector<std::string> rest;
+  for (const auto& p : st.points) status["finished_km_per_h"].push_back(kmh_value(p.speed_m_per_s));
+  for (std::size_t i = st.points.size(); i < c.run.speeds_m_per_s.size(); ++i)  // the failed one and after
+    rest.push_back(fmt::format("\"{}\"", kmh(c.run.speeds_m_per_s[i])));
+  status["failed_km_per_h"] = kmh_value(c.run.speeds_m_per_s[st.points.size()]);
+  status["error"] = error;
+  status["rerun_the_rest"] = fmt::format("--set 'run.speeds=[{}]'", fmt::join(rest, ", "));
+  const std::string kept = dir + ".incomplete";
+  try {
+    output::write_file_atomic(folder->path() + "/study_status.json", status.dump(2) + "\n");
+    folder->keep_as(kept);
+  } catch (const IoError&) {
+    return "";  // the original error matters more than the partial results
+  }
+  return fmt::format(" (the {} finished point(s) are kept in {}/, with study_status.json)", st.points.size(), kept);
 }
 
 }  // namespace
@@ -40,7 +71,19 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
     ci.run.speed_m_per_s = v;
     ci.run.speeds_m_per_s.clear();
     if (o.message) o.message(fmt::format("speed study: {:.1f} km/h", v * 3.6));
-    const RunResult r = run_point(ci, o, spectra, v);
+    std::optional<RunResult> done;
+    try {
+      done.emplace(run_point(ci, o, spectra, v));
+    } catch (const InputError& e) {
+      const std::string note = keep_finished_points(folder ? &*folder : nullptr, dir, c, st, e.what());
+      std::vector<Diagnostic> ds = e.diagnostics();
+      ds.back().rule += note;
+      if (dynamic_cast<const ResourceError*>(&e)) throw ResourceError(ds);
+      throw InputError(ds);
+    } catch (const NumericalError& e) {
+      throw NumericalError(e.what() + keep_finished_points(folder ? &*folder : nullptr, dir, c, st, e.what()));
+    }
+    const RunResult& r = *done;
     study::SpeedPoint p;
     p.speed_m_per_s = v;
     p.directory = dir.empty() ? std::string() : fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
