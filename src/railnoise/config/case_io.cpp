@@ -385,7 +385,12 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
       if (ch == '"' || ch == '\\') esc += '\\';
       esc += ch;
     }
-    parsed = toml::parse("v = \"" + esc + "\"", std::string_view("--set"));
+    try {
+      parsed = toml::parse("v = \"" + esc + "\"", std::string_view("--set"));
+    } catch (const toml::parse_error& e) {  // control characters, bytes that are not UTF-8
+      problems.push_back(Diagnostic{"--set", 0, 0, key, value, fmt::format("not a valid value: {}", e.description())});
+      return;
+    }
   }
 
   // Walk the dotted path, with optional [index] for arrays of tables.
@@ -442,10 +447,22 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
 
 // ---------------------------------------------------------------------------------------------
 // Writer: the resolved case as TOML, values in SI with the unit as a comment.
+// Tables and arrays of tables by key: named structs, as a std::pair of the incomplete TomlTree does
+// not compile with clang and libstdc++ (the fuzzing build, fuzz/).
 struct TomlTree {
+  struct Table;
+  struct Array;
   std::vector<std::string> lines;  // "key = value  # unit"
-  std::vector<std::pair<std::string, TomlTree>> tables;
-  std::vector<std::pair<std::string, std::vector<TomlTree>>> arrays;
+  std::vector<Table> tables;
+  std::vector<Array> arrays;
+};
+struct TomlTree::Table {
+  std::string first;
+  TomlTree second;
+};
+struct TomlTree::Array {
+  std::string first;
+  std::vector<TomlTree> second;
 };
 
 // Shortest text that reads back as the same double: re-running case.resolved.toml reproduces the run.
@@ -453,11 +470,15 @@ std::string number(double x) { return fmt::format("{}", x); }
 // Defaults in the reference, for reading: 12 significant digits.
 std::string doc_number(double x) { return fmt::format("{:.12g}", x); }
 
+// A TOML basic string: quotes and backslashes escaped, control characters as \uXXXX (TOML allows
+// none unescaped but the tab), so that case.resolved.toml reads back.
 std::string toml_quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    const auto u = static_cast<unsigned char>(c);
     if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    if (u < 0x20 || u == 0x7f) out += fmt::format("\\u{:04X}", u);
+    else out += c;
   }
   return out + "\"";
 }
@@ -494,13 +515,13 @@ class Writer final : public FieldVisitor {
     add(key, s + "]", "");
   }
   bool begin_table(const char* key, const char*) override {
-    stack_.back()->tables.emplace_back(key, TomlTree{});
+    stack_.back()->tables.push_back({key, TomlTree{}});
     stack_.push_back(&stack_.back()->tables.back().second);
     return true;
   }
   void end_table() override { stack_.pop_back(); }
   std::size_t begin_array(const char* key, std::size_t n, const char*) override {
-    stack_.back()->arrays.emplace_back(key, std::vector<TomlTree>(n));
+    stack_.back()->arrays.push_back({key, std::vector<TomlTree>(n)});
     arrays_.push_back(&stack_.back()->arrays.back().second);
     return n;
   }

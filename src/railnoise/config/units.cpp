@@ -254,19 +254,27 @@ std::string special_hint(std::string_view sym) {
 }
 
 // Splits sym into the largest number of valid unit symbols, or returns {} if it cannot be split.
+// Of the splits with the most symbols, the one with the shortest first symbol, and so on. Dynamic
+// programming from the end over symbols of at most kLongestSymbol bytes: linear in the length (a
+// plain recursion over every cut took exponential time, e.g. minutes for "1 mmmm…m" of 50 m).
 std::vector<std::string> split_into_symbols(std::string_view sym) {
-  if (sym.empty()) return {};
-  std::vector<std::string> best;
-  if (resolve_symbol(sym)) best = {std::string(sym)};
-  for (std::size_t cut = 1; cut < sym.size(); ++cut) {
-    const std::string_view head = sym.substr(0, cut);
-    if (!resolve_symbol(head)) continue;
-    std::vector<std::string> rest = split_into_symbols(sym.substr(cut));
-    if (rest.empty() || rest.size() + 1 <= best.size()) continue;
-    rest.insert(rest.begin(), std::string(head));
-    best = std::move(rest);
+  constexpr std::size_t kLongestSymbol = 8;  // the longest in the tables: a 2-byte prefix and "rad"
+  const std::size_t n = sym.size();
+  if (n == 0) return {};
+  // count[i]: the most symbols sym.substr(i) splits into (0: none); next[i]: the end of its first.
+  std::vector<std::size_t> count(n + 1, 0), next(n + 1, n);
+  for (std::size_t i = n; i-- > 0;) {
+    if (n - i <= kLongestSymbol && resolve_symbol(sym.substr(i))) count[i] = 1;
+    for (std::size_t cut = i + 1; cut < n && cut - i <= kLongestSymbol; ++cut) {
+      if (count[cut] == 0 || count[cut] + 1 <= count[i] || !resolve_symbol(sym.substr(i, cut - i))) continue;
+      count[i] = count[cut] + 1;
+      next[i] = cut;
+    }
   }
-  return best;
+  std::vector<std::string> out;
+  if (count[0] == 0) return out;
+  for (std::size_t i = 0; i < n; i = next[i]) out.emplace_back(sym.substr(i, next[i] - i));
+  return out;
 }
 
 std::string unknown_unit_message(std::string_view sym, std::string_view unit_text,
