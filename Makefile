@@ -4,7 +4,7 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps configure build run test bench clean
+.PHONY: all deps configure build run test bench fuzz clean
 
 all: build
 
@@ -26,6 +26,9 @@ test: build
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b; done
+
+fuzz: deps  # libFuzzer targets in build-fuzz (docs/fuzzing.md): make fuzz [TARGET=case|csv|wav] [RUNS=1000000]
+	@bash scripts/fuzz.sh $(or $(TARGET),all) $(or $(RUNS),1000000)
 
 clean:
 	@rm -rf $(BUILD_DIR)

@@ -16,6 +16,7 @@ PACKAGES=(
   libbenchmark-dev       # benchmarks
   python3-dev pybind11-dev python3-numpy  # Python bindings (build/python)
   python3-pytest python3-matplotlib       # their tests and examples
+  clang libclang-rt-14-dev                # fuzzing (fuzz/, make fuzz)
 )
 
 missing=()
