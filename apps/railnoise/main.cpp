@@ -66,7 +66,7 @@ std::string estimate_line(const pipeline::Model& m) {
 }
 
 void print_warnings(const std::vector<std::string>& ws) {
-  for (const auto& w : ws) fmt::print(stderr, "railnoise: warning: {}\n", w);
+  for (const auto& w : ws) fmt::print(stderr, "railnoise: warning: {}\n", escape_control_characters(w, true));
 }
 
 int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {

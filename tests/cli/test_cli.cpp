@@ -1007,3 +1007,56 @@ TEST_F(Cli, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
   EXPECT_TRUE(fs::exists(out / "summary.json")) << read_text(dir_ / "first.log");
   EXPECT_EQ(run_cli({"check", "cases/insulated_joint_100kmh.toml"}).rc, 0);
 }
+
+TEST_F(Cli, ControlCharactersFromInputFilesAreEscapedInMessages) {
+  // A cell that would clear the terminal and turn it red if echoed raw.
+  write_text(dir_ / "esc.csv", "x,z\n-1,0\n0,\x1b[2J\x1b[31mbad\n1,0\n");
+  const std::string text = replace_once(kBase, "sleeper_offset = \"0.3 m\"\n",
+                                        "sleeper_offset = \"0.3 m\"\nroughness_csv = \"esc.csv\"\n");
+  const auto p = write_case("esc.toml", text);
+  const auto out = check_fails(p);
+  EXPECT_EQ(out.find('\x1b'), std::string::npos) << "raw escape character in: " << out;
+  EXPECT_TRUE(contains(out, "\\x1b[2J\\x1b[31mbad")) << out;
+  EXPECT_TRUE(contains(out, "esc.csv")) << out;
+}
+
+TEST_F(Cli, KeysThePathDoesNotUseAreNamedInAWarning) {
+  const auto p = write_case("base.toml", kBase);
+  const auto f = run_cli({"check", p.string(), "--set", "run.domain=\"frequency\"", "--set", "track.roughness=\"sato\"",
+                          "--set", "run.scheme=\"central_difference\"", "--set", "run.time_step=\"1 us\"", "--set",
+                          "output.sample_every=2"});
+  EXPECT_EQ(f.rc, 0) << f.output;
+  EXPECT_TRUE(contains(f.output, "warning: run.domain = \"frequency\" ignores these settings of the time-domain engine: "
+                                 "run.scheme, run.time_step, output.sample_every"))
+      << f.output;
+  const auto t = run_cli({"check", p.string(), "--set", "vehicle.wheel_modes=[{frequency=\"400 Hz\", modal_mass=\"100 kg\"}]"});
+  EXPECT_EQ(t.rc, 0) << t.output;
+  EXPECT_TRUE(contains(t.output, "warning: vehicle.wheel_modes is used by the frequency-domain model only")) << t.output;
+  const auto plain = run_cli({"check", p.string()});
+  EXPECT_FALSE(contains(plain.output, "warning")) << plain.output;
+}
+
+TEST_F(Cli, TheFrequencyDomainHonoursTheGivenHertzConstant) {
+  // contact.hertz_constant used to be ignored by the frequency-domain model (it took the constant
+  // computed from the radii). The computed value given explicitly changes nothing; a contact 1000
+  // times softer (C_H^(2/3) 100 times lower) filters the roughness excitation and lowers the level.
+  const std::vector<std::string> freq{"--quiet", "--set", "run.domain=\"frequency\"", "--set", "track.roughness=\"sato\""};
+  auto run_with = [&](const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"run", write_case("base.toml", kBase).string(), "--out", (dir_ / name).string()};
+    args.insert(args.end(), freq.begin(), freq.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.rc, 0) << r.output;
+    const auto s = nlohmann::json::parse(read_text(dir_ / name / "summary.json"));
+    std::smatch m;
+    const std::string resolved = read_text(dir_ / name / "case.resolved.toml");
+    EXPECT_TRUE(std::regex_search(resolved, m, std::regex(R"(hertz_constant = ([0-9.eE+-]+))"))) << resolved;
+    return std::pair{m.empty() ? 0.0 : std::stod(m[1]), s["sound"]["receivers"][0]["LAeq_dB"].get<double>()};
+  };
+  const auto [ch, level] = run_with("auto", {});
+  const auto [ch_same, level_same] = run_with("same", {"--set", fmt::format("contact.hertz_constant={:.17g}", ch)});
+  const auto [ch_soft, level_soft] = run_with("soft", {"--set", fmt::format("contact.hertz_constant={:.17g}", ch / 1000)});
+  EXPECT_DOUBLE_EQ(ch_same, ch);
+  EXPECT_NEAR(level_same, level, 1e-9);
+  EXPECT_LT(level_soft, level - 1.0) << "the softer contact was ignored";
+}

@@ -5,7 +5,23 @@
 
 namespace railnoise {
 
+std::string escape_control_characters(std::string_view text, bool keep_newlines) {
+  std::string out;
+  out.reserve(text.size());
+  for (unsigned char ch : text) {
+    if ((ch < 0x20 && !(keep_newlines && ch == '\n')) || ch == 0x7f) out += fmt::format("\\x{:02x}", ch);
+    else out += static_cast<char>(ch);
+  }
+  return out;
+}
+
 std::string Diagnostic::format() const {
+  const Diagnostic d{escape_control_characters(file), line, column, escape_control_characters(key),
+                     escape_control_characters(value), escape_control_characters(rule, true)};
+  return d.format_raw();
+}
+
+std::string Diagnostic::format_raw() const {
   std::string where = file.empty() ? std::string("<input>") : file;
   if (line > 0) where += fmt::format(":{}", line);
   if (line > 0 && column > 0) where += fmt::format(":{}", column);

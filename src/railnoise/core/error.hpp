@@ -19,9 +19,17 @@ struct Diagnostic {
   std::string value;  // the value as the user wrote it
   std::string rule;   // the rule it breaks, in words, with the fix where one is known
 
-  // "case.toml:12:3: track.pad.stiffness = "-5 MN/m": must be > 0"
+  // "case.toml:12:3: track.pad.stiffness = "-5 MN/m": must be > 0", with control characters
+  // from the input shown as \xNN (never sent raw to a terminal); the rule keeps its line breaks.
   std::string format() const;
+
+ private:
+  std::string format_raw() const;
 };
+
+// Text from the input made safe to print: control characters (and DEL) as \xNN; line breaks kept
+// when keep_newlines (messages of several lines).
+std::string escape_control_characters(std::string_view text, bool keep_newlines = false);
 
 // Anything a user can cause: bad case files, bad CSV inputs, bad options.
 // Carries every problem found, so `railnoise check` can list them all.

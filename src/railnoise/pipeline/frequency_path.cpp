@@ -56,7 +56,9 @@ CaseSpectra case_spectra(const Model& pr) {
   WheelModel wheel{c.vehicle.wheel_mass_kg, {}};
   for (const auto& m : c.vehicle.wheel_modes) wheel.modes.push_back(WheelMode{m.frequency_Hz, m.modal_mass_kg, m.damping_ratio});
   const double P0 = pr.vehicle.total_weight_N() / pr.vehicle.wheel_dofs.size();
-  const double kH = linearised_contact_stiffness(pr.hertz, P0);
+  contact::HertzConstants hertz = pr.hertz;
+  hertz.C_H = pr.interaction.hertz_constant;  // contact.hertz_constant when the case gives one
+  const double kH = linearised_contact_stiffness(hertz, P0);
   cs.spectra = interaction_spectra(wheel, kH, rail_model(pr), cs.bands);
   return cs;
 }

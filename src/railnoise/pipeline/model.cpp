@@ -174,6 +174,7 @@ Model build_located(const Case& input, const std::function<void(double)>& geomet
   TrackBuild tb = build_track_layout(c, x_lo, x_hi, c.track.mass_matrix == "lumped");
   m.rail = tb.rail;
   m.warnings = plausibility_warnings(c);
+  for (auto& w : unused_input_warnings(c)) m.warnings.push_back(std::move(w));
   m.warnings.insert(m.warnings.end(), tb.warnings.begin(), tb.warnings.end());
   m.bending_wavelength_at_max_frequency_m = tb.wavelength_m;
   m.track = std::make_unique<track::FeTrack>(tb.layout);

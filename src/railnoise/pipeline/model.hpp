@@ -65,6 +65,8 @@ Model build(const config::Case& c, const std::function<void(double)>& geometry_p
 std::vector<Diagnostic> validate_case(const config::Case& c);
 // Values that are possible but look like a unit mistake (a bare number taken as SI): warnings.
 std::vector<std::string> plausibility_warnings(const config::Case& c);
+// Keys the user gave that the case's path does not use (no input is silently ignored): warnings.
+std::vector<std::string> unused_input_warnings(const config::Case& c);
 
 // The track only (for frf and tests): layout from the case around [x_lo, x_hi] (+ extension);
 // writes the element length and the extension it chose into the case.

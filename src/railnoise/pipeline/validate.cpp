@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Cross-field checks of a case (railnoise check): every problem at once, each at its key.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -211,6 +212,29 @@ std::vector<std::string> plausibility_warnings(const Case& c) {
                               "radians (write \"{:.4g} deg\" for degrees)", i, a, a));
   }
   return w;
+}
+
+std::vector<std::string> unused_input_warnings(const Case& c) {
+  auto given = [&](const char* key) { return !c.locate(key).text.empty(); };
+  std::vector<std::string> unused;
+  if (c.run.domain == "frequency") {
+    // The frequency-domain model is analytic (docs/frequency.md): no time stepping, no FE mesh
+    // physics (the mesh only places the field points), roughness as spectra, not as profiles.
+    for (const char* key : {"run.scheme", "run.time_step", "output.sample_every", "track.element_length",
+                            "track.elements_per_wavelength", "track.mass_matrix", "track.roughness_csv",
+                            "vehicle.wheel_roughness_csv", "track.roughness_seed", "track.roughness_f_min"})
+      if (given(key)) unused.push_back(key);
+    if (!c.output.probes.empty()) unused.push_back("output.probes");
+    if (!c.track.support_overrides.empty()) unused.push_back("track.support_overrides");
+    if (c.sound.compare_without_flats) unused.push_back("sound.compare_without_flats");
+    if (unused.empty()) return {};
+    return {fmt::format("run.domain = \"frequency\" ignores these settings of the time-domain engine: {}",
+                        fmt::join(unused, ", "))};
+  }
+  if (!c.vehicle.wheel_modes.empty())
+    return {"vehicle.wheel_modes is used by the frequency-domain model only: the time-domain wheel is a rigid mass, "
+            "so these modes are ignored in this run"};
+  return {};
 }
 
 std::vector<Diagnostic> validate_case(const Case& c) {
