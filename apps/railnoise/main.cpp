@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -87,9 +88,11 @@ int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {
 // Progress of a long stage on stderr once it has taken a second: "  harmonic solves  45.0 %  ...".
 std::function<void(double)> stage_progress(const std::string& stage) {
   const auto t0 = std::chrono::steady_clock::now();
-  return [stage, t0](double frac) {
+  auto shown = std::make_shared<double>(0.0);  // when the line was last printed (s)
+  return [stage, t0, shown](double frac) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (wall < 1.0) return;
+    if (wall < 1.0 || (frac < 1.0 && wall - *shown < 0.25)) return;
+    *shown = wall;
     const double left = frac > 0 ? wall * (1 - frac) / frac : 0;
     fmt::print(stderr, "\r  {} {:5.1f} %  elapsed {:.1f} s, about {:.1f} s left   ", stage, 100 * frac, wall, left);
     if (frac >= 1.0) fmt::print(stderr, "\n");
@@ -109,6 +112,7 @@ pipeline::RunOptions run_progress(bool quiet, double& sim_time) {
   };
   if (quiet) return o;
   o.geometry_progress = stage_progress("contact geometry");
+  o.bem_progress = stage_progress("rail radiation (2D BEM)");
   o.message = [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", m); };
   o.progress = [&sim_time](double frac, double t, double wall) {
     if (wall < 1.0 && frac < 1.0) return;
@@ -155,10 +159,11 @@ int cmd_frf(const std::string& case_arg, const std::string& out, const std::vect
   const config::Case c = load_case(case_arg, sets);
   output::check_results_folder(pipeline::frf_directory(c, out));
   const output::FolderLock lock(pipeline::frf_directory(c, out));
-  const auto run = pipeline::frf(c, stage_progress("harmonic solves"));
+  const auto run = pipeline::frf(c, stage_progress("harmonic solves"), [](const pipeline::ResourceEstimate& e) {
+    fmt::print(stderr, "railnoise: {}: estimated {}\n", e.stage, e.summary());
+  });
   const auto& r = run.result;
   print_warnings(r.warnings);
-  fmt::print(stderr, "railnoise: {}: estimated {}\n", run.estimate.stage, run.estimate.summary());
   const std::string dir = pipeline::frf_directory(run.resolved, out);
   const auto files = pipeline::write_frf(run, dir);
   fmt::print("virtual hammer test, wheel removed: {:.0f} .. {:.0f} Hz in {:.0f} Hz steps, {} DOFs\n",

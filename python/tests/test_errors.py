@@ -120,3 +120,19 @@ def test_an_unwritable_results_folder_is_an_io_error(flat_run, tmp_path):
         flat_run.write(blocker / "sub")
     assert issubclass(rn.IoError, OSError)
     assert "cannot create the results folder" in str(info.value)
+
+
+def test_a_run_above_its_memory_budget_is_a_resource_error_naming_the_keys():
+    assert issubclass(rn.ResourceError, rn.InputError)
+    case = rn.load_case("wheel_flat_150kmh", set={"run.travel_distance": "1000 m"})
+    with pytest.raises(rn.ResourceError) as info:
+        rn.build(case)
+    d = info.value.diagnostics[0]
+    assert d.key == "run.max_memory"
+    assert "the time-domain run needs" in d.rule and "run.travel_distance" in d.rule
+    assert "output.sample_every" in d.rule and "raise run.max_memory" in d.rule
+    case = rn.load_case("insulated_joint_100kmh", set={"run.max_memory": "1 MB"})
+    with pytest.raises(rn.ResourceError):
+        rn.run(case)
+    case["run.max_memory"] = "1 GiB"
+    assert rn.build(case) is not None

@@ -1060,3 +1060,21 @@ TEST_F(Cli, TheFrequencyDomainHonoursTheGivenHertzConstant) {
   EXPECT_NEAR(level_same, level, 1e-9);
   EXPECT_LT(level_soft, level - 1.0) << "the softer contact was ignored";
 }
+
+TEST_F(Cli, ALongHammerTestStatesItsSizeAndReportsProgress) {
+  // Up to 1 MHz: 100 k frequencies on a mesh fine enough for them. Before the solves the command
+  // states the estimate, then the share done; stopped after 8 s.
+  const std::string cmd = fmt::format("timeout 8 {} frf cases/insulated_joint_100kmh.toml --out {} --set "
+                                      "'frf.f_max=\"1 MHz\"' 2>&1",
+                                      shell_quote(RAILNOISE_BINARY), shell_quote((dir_ / "f").string()));
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::string out;
+  std::array<char, 4096> buf{};
+  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) out.append(buf.data(), n);
+  pclose(p);
+  EXPECT_TRUE(std::regex_search(out, std::regex(R"(virtual hammer test: estimated .* of memory, about [0-9.]+ (min|h))")))
+      << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex(R"(harmonic solves +[0-9.]+ %  elapsed)"))) << out;
+  EXPECT_FALSE(fs::exists(dir_ / "f"));
+}

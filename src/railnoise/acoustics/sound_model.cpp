@@ -53,11 +53,13 @@ struct Radiators {
   std::vector<double> rails_y;                  // the radiating rails
 };
 
+}  // namespace
+
 // The rail's section for the 2D BEM: the user's polygon, or the built-in section of the rail.
-bem2d::Polygon rail_polygon(const SourceGeometry& g, const SoundOptions& so, std::string& section,
+bem2d::Polygon rail_polygon(const std::string& rail_section, const SoundOptions& so, std::string& section,
                             std::vector<std::string>& warnings) {
   bem2d::Polygon polygon;
-  section = g.rail_section;
+  section = rail_section;
   if (!so.rail_section_y_m.empty() || !so.rail_section_z_m.empty()) {
     if (so.rail_section_y_m.size() != so.rail_section_z_m.size())
       throw_input_error("sound.rail_section_z", fmt::format("{} values", so.rail_section_z_m.size()),
@@ -75,8 +77,11 @@ bem2d::Polygon rail_polygon(const SourceGeometry& g, const SoundOptions& so, std
   return bem2d::rail_section(section);
 }
 
+namespace {
+
 // Radiation efficiencies per band: 2D BEM rail, baffled pistons (sleepers or slab strips), wheel.
-Radiators radiators(const VibrationField& vf, const SourceGeometry& g, const SoundOptions& so, SoundResult& out) {
+Radiators radiators(const VibrationField& vf, const SourceGeometry& g, const SoundOptions& so, SoundResult& out,
+                    const std::function<void(double)>& bem_progress) {
   Radiators r;
   const Atmosphere atm{so.air_temperature_C, so.relative_humidity_percent, 101.325};
   Ground ground = so.ground == "porous" ? Ground::porous(so.flow_resistivity_Pa_s_per_m2, so.ground_height_m)
@@ -87,12 +92,13 @@ Radiators radiators(const VibrationField& vf, const SourceGeometry& g, const Sou
   r.rho_c = r.settings.air.impedance();
 
   std::string section;
-  const bem2d::Polygon polygon = rail_polygon(g, so, section, out.warnings);
+  const bem2d::Polygon polygon = rail_polygon(g.rail_section, so, section, out.warnings);
   r.perimeter = bem2d::polygon_perimeter(polygon);
   std::vector<int> band_index;
   for (const auto& b : vf.bands.bands) band_index.push_back(b.index);
   bem2d::BandOptions bo;
   bo.cache_dir = so.bem_cache_dir;
+  bo.progress = bem_progress;
   bo.solver.fluid = bem2d::Fluid{r.settings.air.density, r.settings.air.sound_speed};
   if (so.rail_ground_distance_m) bo.solver.ground = bem2d::ground_below(polygon, *so.rail_ground_distance_m);
   const auto eff = bem2d::band_radiation_efficiency(polygon, {bem2d::Motion::vertical, bem2d::Motion::lateral},
@@ -339,7 +345,8 @@ std::vector<Receiver> receivers(const SoundOptions& s, double joint_x_m) {
 }
 
 SoundResult compute_sound(const VibrationField& vf, const SourceGeometry& g, const SoundOptions& so,
-                          const std::vector<Receiver>& receivers, const field::VelocityHistories* histories) {
+                          const std::vector<Receiver>& receivers, const field::VelocityHistories* histories,
+                          const std::function<void(double)>& bem_progress) {
   SoundResult out;
   out.bands = vf.bands;
   if (vf.bands.size() == 0) {
@@ -351,7 +358,7 @@ SoundResult compute_sound(const VibrationField& vf, const SourceGeometry& g, con
     throw_input_error("wheel_start_x_m", fmt::format("{} positions", g.wheel_start_x_m.size()),
                       fmt::format("the source geometry needs one start position per wheel of the field ({})",
                                   vf.wheel_ms.size()));
-  const Radiators r = radiators(vf, g, so, out);
+  const Radiators r = radiators(vf, g, so, out, bem_progress);
   const SourcePowers W{r, out, vf};
   total_powers(vf, r, W, out);
   out.frame_length_s = so.frame_length_s.value_or(std::max(0.01, vf.duration_s / 40.0));

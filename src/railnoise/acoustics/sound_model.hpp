@@ -9,9 +9,11 @@
 // z up from the rail head.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "railnoise/acoustics/bem2d/geometry.hpp"
 #include "railnoise/acoustics/options.hpp"
 #include "railnoise/acoustics/propagation/geometry.hpp"
 #include "railnoise/field/vibration_field.hpp"
@@ -62,9 +64,16 @@ struct SoundResult {
 // Sound at the receivers from a vibration field. With the velocity histories of a time-domain run
 // the efficiency model also gives the pass-by level history and L_AFmax; without (the frequency
 // domain) L_AFmax is NaN. track_input_power_W is left 0: the caller knows the contact forces.
+// bem_progress(fraction) follows the 2D BEM of the rail (when it is not cached).
 SoundResult compute_sound(const VibrationField& vf, const SourceGeometry& geometry, const SoundOptions& options,
                           const std::vector<Receiver>& receivers,
-                          const field::VelocityHistories* histories = nullptr);
+                          const field::VelocityHistories* histories = nullptr,
+                          const std::function<void(double)>& bem_progress = {});
+
+// The section the rail's 2D BEM uses: sound.rail_section_y/z if given, else the rail's own
+// (54E1, 60E1) or, for another rail, 54E1 with a warning. *section names the one used.
+bem2d::Polygon rail_polygon(const std::string& rail_section, const SoundOptions& options, std::string& section,
+                            std::vector<std::string>& warnings);
 
 // The receivers the options ask for: the presets (ISO 3095; seed 000's around the joint at
 // joint_x_m) and the user's list.

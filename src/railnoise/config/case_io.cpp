@@ -357,6 +357,27 @@ class Reader final : public FieldVisitor {
   std::vector<ArrayFrame> array_stack_;
 };
 
+// The value of --set key=value as {v = value}: a TOML literal if it parses as one (number, bool,
+// array, quoted string), else a string; nullopt (and a problem) if it is neither.
+std::optional<toml::table> parse_override_value(const std::string& key, const std::string& value,
+                                                std::vector<Diagnostic>& problems) {
+  try {
+    return toml::parse("v = " + value, std::string_view("--set"));
+  } catch (const toml::parse_error&) {
+    std::string esc;
+    for (char ch : value) {
+      if (ch == '"' || ch == '\\') esc += '\\';
+      esc += ch;
+    }
+    try {
+      return toml::parse("v = \"" + esc + "\"", std::string_view("--set"));
+    } catch (const toml::parse_error& e) {  // control characters, bytes that are not UTF-8
+      problems.push_back(Diagnostic{"--set", 0, 0, key, value, fmt::format("not a valid value: {}", e.description())});
+      return std::nullopt;
+    }
+  }
+}
+
 // Applies "a.b[0].c=value" onto the TOML tree.
 void apply_override(toml::table& root, const std::string& text, std::vector<Diagnostic>& problems,
                     std::set<std::string>& overridden) {
@@ -375,23 +396,8 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
   key = trim(key);
   value = trim(value);
 
-  // Value: a TOML literal if it parses as one (number, bool, array, quoted string), else a string.
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + value, std::string_view("--set"));
-  } catch (const toml::parse_error&) {
-    std::string esc;
-    for (char ch : value) {
-      if (ch == '"' || ch == '\\') esc += '\\';
-      esc += ch;
-    }
-    try {
-      parsed = toml::parse("v = \"" + esc + "\"", std::string_view("--set"));
-    } catch (const toml::parse_error& e) {  // control characters, bytes that are not UTF-8
-      problems.push_back(Diagnostic{"--set", 0, 0, key, value, fmt::format("not a valid value: {}", e.description())});
-      return;
-    }
-  }
+  const auto parsed = parse_override_value(key, value, problems);
+  if (!parsed) return;
 
   // Walk the dotted path, with optional [index] for arrays of tables.
   std::vector<std::string> parts;
@@ -441,7 +447,7 @@ void apply_override(toml::table& root, const std::string& text, std::vector<Diag
     }
     t = next->as_table();
   }
-  t->insert_or_assign(parts.back(), *parsed.get("v"));
+  t->insert_or_assign(parts.back(), *parsed->get("v"));
   overridden.insert(key);
 }
 

@@ -33,9 +33,8 @@ std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T, double rail_
 
   const int n = T.dof_count();
   std::vector<std::complex<double>> b(n);
-  const std::size_t report_every = std::max<std::size_t>(1, f_Hz.size() / 100);
   for (std::size_t k = 0; k < f_Hz.size(); ++k) {
-    if (progress && k % report_every == 0) progress(static_cast<double>(k) / static_cast<double>(f_Hz.size()));
+    if (progress) progress(static_cast<double>(k) / static_cast<double>(f_Hz.size()));
     const double w = 2 * std::numbers::pi * f_Hz[k];
     ComplexBandSolver solver(T.stiffness(), T.damping(), T.mass(), w, &K_imag);
     for (std::size_t i = 0; i < pts.size(); ++i) {

@@ -37,7 +37,7 @@ struct FrfResult {
 
 // Receptances of the track (wheel removed) driven at each point in turn, with the response at
 // every point (point and transfer receptances), at the frequencies f_Hz; the rail's material loss
-// factor as hysteretic damping i eta K_rail. progress(fraction done) every 1 % of the frequencies.
+// factor as hysteretic damping i eta K_rail. progress(fraction done) before each frequency.
 std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T, double rail_loss_factor,
                                            const std::vector<double>& points_m, const std::vector<std::string>& names,
                                            const std::vector<double>& f_Hz,

@@ -75,7 +75,8 @@ void check_points_on_track(const config::Case& c) {
   if (!problems.empty()) throw InputError(problems);
 }
 
-FrfRun frf_located(const config::Case& input, const std::function<void(double)>& progress) {
+FrfRun frf_located(const config::Case& input, const std::function<void(double)>& progress,
+                   const std::function<void(const ResourceEstimate&)>& sized) {
   if (auto problems = validate_case(input); !problems.empty()) throw InputError(problems);
   FrfRun run;
   run.resolved = input;
@@ -97,6 +98,7 @@ FrfRun frf_located(const config::Case& input, const std::function<void(double)>&
   const double count = std::floor((c.frf.f_max_Hz - c.frf.f_min_Hz) / c.frf.f_step_Hz * (1 + 1e-12)) + 1;
   run.estimate = estimate_frf(c, {count, r.dofs, T.stiffness().half_bandwidth(), pts.size() * pts.size()});
   check_budget(c, run.estimate);
+  if (sized) sized(run.estimate);
   for (double k = 0; k < count; ++k) r.f_Hz.push_back(c.frf.f_min_Hz + k * c.frf.f_step_Hz);
   r.curves = dynamics::harmonic_receptances(T, tb.rail.loss_factor, pts, names, r.f_Hz, progress);
   r.peaks_above_sleeper_Hz = dynamics::receptance_peaks(r.f_Hz, r.curves[0].receptance);
@@ -107,9 +109,10 @@ FrfRun frf_located(const config::Case& input, const std::function<void(double)>&
 
 }  // namespace
 
-FrfRun frf(const config::Case& c, const std::function<void(double)>& progress) {
+FrfRun frf(const config::Case& c, const std::function<void(double)>& progress,
+           const std::function<void(const ResourceEstimate&)>& sized) {
   try {
-    return frf_located(c, progress);
+    return frf_located(c, progress, sized);
   } catch (const ResourceError& e) {
     throw ResourceError(config::with_locations(c, e).diagnostics());
   } catch (const InputError& e) {

@@ -152,6 +152,7 @@ ResourceEstimate estimate_resources(const Model& m, bool explicit_scheme, double
   n.field_rail_points = m.interaction.field_rail_x_m.size();
   n.field_sleepers = m.interaction.field_sleepers ? sleepers : 0;
   n.second_run = c.sound.enabled && c.sound.compare_without_flats && !c.vehicle.flats.empty();
+  n.sound = c.sound.enabled;
   return estimate_time_domain(c, n);
 }
 

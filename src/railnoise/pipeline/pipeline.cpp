@@ -67,17 +67,19 @@ field::VibrationField vibration_field(const Model& m, const dynamics::Interactio
   return field::from_histories(h, bands);
 }
 
-acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, const dynamics::InteractionResult* time) {
+acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, const dynamics::InteractionResult* time,
+                             const std::function<void(double)>& bem_progress) {
   check_field(m, f);
   auto out = acoustics::compute_sound(f, source_geometry(m), m.resolved.sound, receivers(m.resolved),
-                                      time ? &time->field : nullptr);
+                                      time ? &time->field : nullptr, bem_progress);
   if (time) out.track_input_power_W = dynamics::track_input_power(*time);
   return out;
 }
 
-acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f) {
+acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f,
+                             const std::function<void(double)>& bem_progress) {
   check_same_model(m, s);
-  return sound(m, f, s.time ? &*s.time : nullptr);
+  return sound(m, f, s.time ? &*s.time : nullptr, bem_progress);
 }
 
 acoustics::SoundResult sound(const Model& m, const dynamics::InteractionResult& r) {
@@ -99,7 +101,7 @@ RunResult run_with_spectra(const config::Case& c, const RunOptions& o, std::opti
   r.solution = solve(r.model, o.progress, spectra);
   if (r.model.resolved.sound.enabled || r.model.frequency_domain()) {
     r.field = vibration_field(r.model, r.solution);
-    r.sound = sound(r.model, r.solution, *r.field);
+    r.sound = sound(r.model, r.solution, *r.field, o.bem_progress);
     r.warnings.insert(r.warnings.end(), r.sound->warnings.begin(), r.sound->warnings.end());
   }
   if (r.sound && r.solution.time && r.model.resolved.sound.compare_without_flats) {

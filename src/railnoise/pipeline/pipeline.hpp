@@ -35,6 +35,7 @@ struct RunOptions {
   std::function<void(const std::string&)> message;     // notes for the user (e.g. a second run)
   std::function<void(const Model&)> built;             // after build, before solve (warnings, sizes)
   std::function<void(double)> geometry_progress;       // rolling-circle precomputation (fraction)
+  std::function<void(double)> bem_progress;            // 2D BEM of the rail's radiation (fraction)
 };
 
 // Stage 2: the solver's result, by domain.
@@ -58,10 +59,12 @@ void check_same_model(const Model& m, const Solution& s);
 field::VibrationField vibration_field(const Model& m, const Solution& s);
 
 // Stage 4: sound at the case's receivers (with the pass-by history for a time-domain solution).
-acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f);
+acoustics::SoundResult sound(const Model& m, const Solution& s, const field::VibrationField& f,
+                             const std::function<void(double)>& bem_progress = {});
 // The same from a field alone (no pass-by history), or with the time-domain result it came from.
 acoustics::SoundResult sound(const Model& m, const field::VibrationField& f,
-                             const dynamics::InteractionResult* time = nullptr);
+                             const dynamics::InteractionResult* time = nullptr,
+                             const std::function<void(double)>& bem_progress = {});
 
 // Shortcuts for a time-domain result (tests, scripts): its field, and its sound.
 field::VibrationField vibration_field(const Model& m, const dynamics::InteractionResult& r);
@@ -107,9 +110,11 @@ struct FrfRun {
   dynamics::FrfResult result;
   ResourceEstimate estimate;  // memory and time of the harmonic solves
 };
-// progress(fraction of the frequencies done). A ResourceError above run.max_memory; an InputError
-// for a point off the case's track (more than 10 m beyond the stretch its run travels).
-FrfRun frf(const config::Case& c, const std::function<void(double)>& progress = {});
+// progress(fraction of the frequencies done); sized(estimate) once the track is built, before the
+// solves. A ResourceError above run.max_memory; an InputError for a point off the case's track
+// (more than 10 m beyond the stretch its run travels).
+FrfRun frf(const config::Case& c, const std::function<void(double)>& progress = {},
+           const std::function<void(const ResourceEstimate&)>& sized = {});
 // The hammer test's folder: --out, else the run's results folder with "-frf" (so that frf and run
 // never write into one folder).
 std::string frf_directory(const config::Case& c, const std::string& out_option = "");

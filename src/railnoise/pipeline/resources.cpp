@@ -15,6 +15,8 @@
 #include <cmath>
 #include <fstream>
 
+#include "railnoise/acoustics/bem2d/bands.hpp"
+#include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/pipeline/model.hpp"
 
@@ -37,6 +39,35 @@ constexpr double kFrfSecondsPerDofFrequency = 450e-9;
 // factor, and the band operators of the explicit scheme; plus the state vectors.
 double track_bytes(int dofs, int half_bandwidth) {
   return static_cast<double>(dofs) * (8.0 * (half_bandwidth + 1) * 10 + 8.0 * 24);
+}
+
+// The rail's 2D BEM up to f_max: a dense complex system per frequency, 3 frequencies per band,
+// each band meshed for its highest (memory: the matrix and its factor; time: dominated by the
+// N^2 boundary integrals, about 1 us each, measured 0.2 s at 10 kHz and 2.5 s at 40 kHz).
+struct BemCost {
+  double bytes = 0, seconds = 0;
+  std::size_t top_elements = 0;
+};
+BemCost bem_cost(const config::Case& c) {
+  std::string section;
+  std::vector<std::string> ignored;
+  const auto polygon = acoustics::rail_polygon(c.track.rail.section, c.sound, section, ignored);
+  BemCost cost;
+  for (int band : acoustics::bem2d::third_octave_bands(50.0, c.run.max_frequency_Hz)) {
+    const double f = acoustics::bem2d::band_frequencies(band, 3).back();
+    const auto n = static_cast<double>(acoustics::bem2d::make_mesh(polygon, f).elements.size());
+    cost.seconds += 3 * n * n * 1e-6;
+    cost.bytes = std::max(cost.bytes, 48 * n * n);
+    cost.top_elements = static_cast<std::size_t>(n);
+  }
+  return cost;
+}
+
+std::string count(double n);
+
+std::string bem_driver(const BemCost& bem) {
+  return fmt::format("the rail's 2D BEM: {} elements in the highest band (run.max_frequency, sound.rail_section_y/z)",
+                     bem.top_elements);
 }
 
 std::string count(double n) {
@@ -87,9 +118,11 @@ ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSiz
   const double recorded = 8 * rows * channels + 16 * rows * csv_values;
   const double trajectories = 16 * W * (n.steps + 1);
   const double run = recorded + trajectories + track_bytes(n.dofs, n.half_bandwidth) + 48 * rows;
-  e.memory_bytes = kProcessBaseBytes + (n.second_run ? 2 : 1) * run;
+  const BemCost bem = n.sound ? bem_cost(c) : BemCost{};
+  e.memory_bytes = kProcessBaseBytes + (n.second_run ? 2 : 1) * run + bem.bytes;
   const double per_step = n.explicit_scheme ? kCentralDifferenceSecondsPerDofStep : kNewmarkSecondsPerDofStep;
-  e.seconds = (n.second_run ? 2 : 1) * (n.steps * n.dofs * per_step + post_seconds_per_value(rows) * rows * channels);
+  e.seconds = (n.second_run ? 2 : 1) * (n.steps * n.dofs * per_step + post_seconds_per_value(rows) * rows * channels) +
+              bem.seconds;
 
   e.drivers.push_back(fmt::format("{} time steps of {:.3g} s: run.travel_distance = {} at run.speed = {}, the step "
                                   "from run.max_frequency = {} (run.time_step = {})",
@@ -104,6 +137,7 @@ ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSiz
                                   count(rows), n.record_every, channels, n.wheels, n.probes, n.field_rail_points,
                                   n.field_sleepers));
   if (n.second_run) e.drivers.push_back("a second run without the flats (sound.compare_without_flats)");
+  if (n.sound) e.drivers.push_back(bem_driver(bem));
   return e;
 }
 
@@ -111,12 +145,14 @@ ResourceEstimate estimate_frequency_domain(const config::Case& c, const Frequenc
   ResourceEstimate e;
   e.stage = "frequency-domain run";
   const double values = static_cast<double>(n.bands) * static_cast<double>(n.field_points);
-  e.memory_bytes = kProcessBaseBytes + track_bytes(n.dofs, n.half_bandwidth) + 8 * 8 * values;
-  e.seconds = 0.5 + 1e-6 * values;
+  const BemCost bem = bem_cost(c);
+  e.memory_bytes = kProcessBaseBytes + track_bytes(n.dofs, n.half_bandwidth) + 8 * 8 * values + bem.bytes;
+  e.seconds = 0.5 + 1e-6 * values + bem.seconds;
   e.drivers.push_back(fmt::format("{} third-octave bands to run.max_frequency = {} at {} field points (sound.field_"
                                   "spacing, track length)", n.bands, value_of(c, "run.max_frequency", "10 kHz"),
                                   count(static_cast<double>(n.field_points))));
   e.drivers.push_back(fmt::format("{} DOFs of the track (run.max_frequency, run.track_extension)", count(n.dofs)));
+  e.drivers.push_back(bem_driver(bem));
   return e;
 }
 

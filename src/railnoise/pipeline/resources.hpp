@@ -32,6 +32,7 @@ struct TimeDomainSize {
   int half_bandwidth = 0;
   std::size_t wheels = 0, probes = 0, field_rail_points = 0, field_sleepers = 0;
   bool second_run = false;  // sound.compare_without_flats: a second run while the first is held
+  bool sound = false;       // sound.enabled: the rail's 2D BEM up to run.max_frequency
 };
 ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSize& n);
 

@@ -185,6 +185,49 @@ void clear_band_cache() {
   g_stats = {};
 }
 
+namespace {
+
+// sigma per band of the motions todo[t] (those in no cache), one factorisation per frequency.
+std::vector<Entry> solve_bands(const Polygon& poly, const std::vector<Motion>& motions,
+                               const std::vector<std::size_t>& todo, const std::vector<int>& bands,
+                               const BandOptions& o) {
+  std::vector<Entry> entries(todo.size());
+  // The work of a band grows as its element count cubed (dense factorisation): progress by it.
+  MeshOptions mo = o.mesh;
+  mo.sound_speed = o.solver.fluid.sound_speed;
+  std::vector<Mesh> meshes;
+  double work_total = 0, work_done = 0;
+  for (int band : bands) {
+    meshes.push_back(make_mesh(poly, band_frequencies(band, o.points_per_band).back(), mo));
+    work_total += std::pow(static_cast<double>(meshes.back().elements.size()), 3);
+  }
+  for (std::size_t bi = 0; bi < bands.size(); ++bi) {
+    const int band = bands[bi];
+    const std::vector<double> freqs = band_frequencies(band, o.points_per_band);
+    const Mesh& mesh = meshes[bi];
+    std::vector<double> s(todo.size(), 0.0), su(todo.size(), 0.0);
+    for (double f : freqs) {
+      const Solver solver(mesh, f, o.solver);
+      for (std::size_t t = 0; t < todo.size(); ++t) {
+        const Solution sol = solver.solve(motions[todo[t]]);
+        s[t] += sol.sigma / freqs.size();
+        su[t] += sol.sigma_unit_amplitude / freqs.size();
+      }
+    }
+    for (std::size_t t = 0; t < todo.size(); ++t) {
+      entries[t].centre.push_back(third_octave_centre(band));
+      entries[t].sigma.push_back(s[t]);
+      entries[t].sigma_u.push_back(su[t]);
+      entries[t].elements.push_back(static_cast<int>(mesh.elements.size()));
+    }
+    work_done += std::pow(static_cast<double>(mesh.elements.size()), 3);
+    if (o.progress) o.progress(work_done / work_total);
+  }
+  return entries;
+}
+
+}  // namespace
+
 std::vector<BandEfficiency> band_radiation_efficiency(const Polygon& section, const std::vector<Motion>& motions,
                                                       const std::vector<int>& bands, const BandOptions& o) {
   const Polygon poly = validate_polygon(section);
@@ -222,28 +265,7 @@ std::vector<BandEfficiency> band_radiation_efficiency(const Polygon& section, co
   }
   if (todo.empty()) return results;
 
-  std::vector<Entry> entries(todo.size());
-  for (int band : bands) {
-    const std::vector<double> freqs = band_frequencies(band, o.points_per_band);
-    MeshOptions mo = o.mesh;
-    mo.sound_speed = o.solver.fluid.sound_speed;
-    const Mesh mesh = make_mesh(poly, freqs.back(), mo);
-    std::vector<double> s(todo.size(), 0.0), su(todo.size(), 0.0);
-    for (double f : freqs) {
-      const Solver solver(mesh, f, o.solver);
-      for (std::size_t t = 0; t < todo.size(); ++t) {
-        const Solution sol = solver.solve(motions[todo[t]]);
-        s[t] += sol.sigma / freqs.size();
-        su[t] += sol.sigma_unit_amplitude / freqs.size();
-      }
-    }
-    for (std::size_t t = 0; t < todo.size(); ++t) {
-      entries[t].centre.push_back(third_octave_centre(band));
-      entries[t].sigma.push_back(s[t]);
-      entries[t].sigma_u.push_back(su[t]);
-      entries[t].elements.push_back(static_cast<int>(mesh.elements.size()));
-    }
-  }
+  const std::vector<Entry> entries = solve_bands(poly, motions, todo, bands, o);
   for (std::size_t t = 0; t < todo.size(); ++t) {
     const std::size_t m = todo[t];
     results[m] = to_result(motions[m], bands, entries[t]);

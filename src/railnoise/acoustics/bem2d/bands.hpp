@@ -8,6 +8,7 @@
 // (3 points: centre * 10^(-1/30), centre, centre * 10^(1/30)). See docs/bem2d.md.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct BandOptions {
   SolverOptions solver;     // fluid, ground, formulation, threads
   std::string cache_dir;    // folder for the CSV cache files; "" : memory cache only
   bool use_cache = true;
+  std::function<void(double)> progress;  // fraction of the solving work done, after each band
 };
 
 struct BandEfficiency {
