@@ -1078,3 +1078,13 @@ TEST_F(Cli, ALongHammerTestStatesItsSizeAndReportsProgress) {
   EXPECT_TRUE(std::regex_search(out, std::regex(R"(harmonic solves +[0-9.]+ %  elapsed)"))) << out;
   EXPECT_FALSE(fs::exists(dir_ / "f"));
 }
+
+TEST_F(Cli, AnIntegerBeyondTheRangeOfAnIntIsAnErrorNotAWrap) {
+  // 2^32 used to be read as sleeper 0 (found by the fuzz target fuzz_case).
+  const auto p = write_case("base.toml", kBase);
+  auto out = check_fails(p, {"--set", "output.probes[0].type=\"sleeper\"", "--set", "output.probes[0].sleeper=4294967296"});
+  EXPECT_TRUE(contains(out, "output.probes[0].sleeper = 4294967296: is out of the range of an integer here")) << out;
+  out = check_fails(p, {"--set", "track.support_overrides[0].sleepers=[4294967296]"});
+  EXPECT_TRUE(contains(out, "track.support_overrides[0].sleepers")) << out;
+  EXPECT_TRUE(contains(out, "holds an integer out of range")) << out;
+}

@@ -3,6 +3,7 @@
 // 50 mm flats on a 0.46 m wheel peak at 0.680 mm (new, cusp) and 0.330 mm (rounded).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "railnoise/excitation/rolling_circle.hpp"
@@ -55,4 +56,23 @@ TEST(RollingCircle, GapIsBridgedAndStepIsClimbed) {
   EXPECT_NEAR(a.drop_m, -(std::sqrt(R * R - 0.01 * 0.01) - (R - 1e-3)) , 1e-9);
   EXPECT_NEAR(a.contact_x_m, 0.0, 1e-6);
   EXPECT_NEAR(RollingCircle(s, w, 0.0).at(0.5).drop_m, -1e-3, 1e-12);
+}
+
+TEST(RollingCircle, TheSearchIsBoundedForAnyProfileHeight) {
+  // A 1e6 m "bump" (a profile in the wrong unit that got past validation): the search window
+  // grows with sqrt(2 R height), 959 m here, but no candidate beyond 1.6 R can be the contact, so
+  // it is capped there. The wheel rides over the apex: drop = -(height) exactly; 100 positions
+  // take about 0.5 s (before the cap, about 6 s each).
+  const double R = 0.46, H = 1e6;
+  WheelSurface w(R);
+  RailSurface r;
+  r.add_profile({-0.5, 0.0, 0.5}, {0.0, H, 0.0});
+  const RollingCircle rc(r, w, 0.0);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NEAR(rc.at(0.0).drop_m, -H, 1e-9 * H);
+  EXPECT_NEAR(rc.at(0.0).contact_x_m, 0.0, 1e-12);
+  const auto traj = sample_trajectory(rc, -0.25, 5e-3, 100);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(s, 10.0) << "the rolling-circle search is not bounded";
+  EXPECT_EQ(traj.drop_m.size(), 100u);
 }

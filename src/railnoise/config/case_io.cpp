@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -67,6 +68,11 @@ bool is_bare_number(const std::string& s) {
   return end && *end == '\0';
 }
 
+// An integer of the file that an int holds (4294967296 must not wrap to 0).
+bool fits_int(std::int64_t v) {
+  return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
+}
+
 class Reader final : public FieldVisitor {
  public:
   Reader(const toml::table& root, std::string file, std::map<std::string, SourceLocation>& sources,
@@ -111,8 +117,8 @@ class Reader final : public FieldVisitor {
       return;
     }
     const double x = static_cast<double>(i->get());
-    if (!rule.check(x)) {
-      report(*n, key, rule.describe());
+    if (!rule.check(x) || !fits_int(i->get())) {
+      report(*n, key, fits_int(i->get()) ? rule.describe() : "is out of the range of an integer here");
       return;
     }
     value = static_cast<int>(i->get());
@@ -181,8 +187,9 @@ class Reader final : public FieldVisitor {
     std::vector<int> out;
     for (const auto& item : *arr) {
       auto i = item.as_integer();
-      if (!i) {
-        report(item, key, "must be a list of integers, e.g. [-1, 0]");
+      if (!i || !fits_int(i->get())) {
+        report(item, key, i ? "holds an integer out of range (a sleeper index is a few thousand at most)"
+                            : "must be a list of integers, e.g. [-1, 0]");
         return;
       }
       out.push_back(static_cast<int>(i->get()));
