@@ -4,7 +4,7 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps configure build run test bench fuzz clean
+.PHONY: all deps configure build run test sanitize bench fuzz clean
 
 all: build
 
@@ -23,6 +23,22 @@ run: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The fast part of the suite under AddressSanitizer and UndefinedBehaviorSanitizer (halt on the
+# first finding), in its own build folder (-O1, no -march=native); the Python module is not built
+# there. Left out: the memory estimate against the measured peak (the sanitizers' shadow memory
+# inflates the peak), the regression figures (compared to 1e-9 for the default build's floating
+# point, which -O1 without -march=native does not reproduce) and the two slowest studies (3 and
+# 2 minutes under the sanitizers).
+SANITIZE_DIR ?= build-sanitize
+SANITIZE_EXCLUDE ?= TheMemoryEstimateBoundsThePeak|PipelineRegression|BandsAgreeWithin1dBAveragedOverSeeds|TendsToContinuousEBForCloseSoftSupports
+sanitize: deps
+	@cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+	  -DRAILNOISE_SANITIZE=ON -DRAILNOISE_BUILD_BENCH=OFF -DRAILNOISE_NATIVE=OFF >/dev/null
+	@cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	@cd $(SANITIZE_DIR) && ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0 \
+	  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) -E "$(SANITIZE_EXCLUDE)"
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b; done

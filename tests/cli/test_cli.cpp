@@ -1002,7 +1002,7 @@ TEST_F(Cli, ASecondRunIntoTheSameFolderIsRefusedWhileTheFirstRuns) {
   const auto frf = run_cli({"frf", "cases/insulated_joint_100kmh.toml", "--out", out.string()});
   EXPECT_EQ(frf.rc, 4) << frf.output;
   // The first run finishes, writes its results and releases the lock (the file goes with it).
-  for (int i = 0; i < 600 && fs::exists(lock); ++i) usleep(50000);
+  for (int i = 0; i < 6000 && fs::exists(lock); ++i) usleep(50000);  // up to 5 min (sanitizer builds)
   EXPECT_FALSE(fs::exists(lock));
   EXPECT_TRUE(fs::exists(out / "summary.json")) << read_text(dir_ / "first.log");
   EXPECT_EQ(run_cli({"check", "cases/insulated_joint_100kmh.toml"}).rc, 0);
