@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -188,16 +189,28 @@ int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets)
   std::vector<Diagnostic> problems = read.problems;
   if (problems.empty()) problems = pipeline::validate_case(read.c);
   if (problems.empty()) {
+    // A speed study is sized at its slowest speed: the most time steps, the largest run.
+    const auto& speeds = read.c.run.speeds_m_per_s;
+    config::Case sized = read.c;
+    std::string study;
+    if (!speeds.empty()) {
+      sized.run.speed_m_per_s = *std::min_element(speeds.begin(), speeds.end());
+      sized.run.speeds_m_per_s.clear();
+      study = fmt::format("speed study of {} speeds, the slowest ({:g} km/h): ", speeds.size(),
+                          std::round(sized.run.speed_m_per_s * 36e3) / 1e4);
+    }
     try {
-      const auto m = pipeline::build(read.c);
+      const auto m = pipeline::build(sized);
       print_warnings(m.warnings);
       if (m.frequency_domain())
-        fmt::print("{}: ok (frequency domain, {} DOFs; {})\n", read.c.name, m.track->dof_count(), estimate_line(m));
+        fmt::print("{}: ok ({}frequency domain, {} DOFs; {})\n", read.c.name, study, m.track->dof_count(),
+                   estimate_line(m));
       else
-        fmt::print("{}: ok ({} steps of {:.3g} s, {} DOFs; {})\n", read.c.name, m.settings.steps, m.settings.dt_s,
-                   m.track->dof_count(), estimate_line(m));
+        fmt::print("{}: ok ({}{} steps of {:.3g} s, {} DOFs; {})\n", read.c.name, study, m.settings.steps,
+                   m.settings.dt_s, m.track->dof_count(), estimate_line(m));
       return 0;
     } catch (const ResourceError& e) {
+      if (!study.empty()) fmt::print(stderr, "railnoise: {}\n", study.substr(0, study.size() - 2));
       print_resource_error(e);
       return 5;
     } catch (const InputError& e) {

@@ -1088,3 +1088,16 @@ TEST_F(Cli, AnIntegerBeyondTheRangeOfAnIntIsAnErrorNotAWrap) {
   EXPECT_TRUE(contains(out, "track.support_overrides[0].sleepers")) << out;
   EXPECT_TRUE(contains(out, "holds an integer out of range")) << out;
 }
+
+TEST_F(Cli, ASpeedStudyIsSizedAtItsSlowestSpeed) {
+  const auto c = run_cli({"check", "cases/urban_rolling_noise.toml"});
+  EXPECT_EQ(c.rc, 0) << c.output;
+  EXPECT_TRUE(contains(c.output, "urban_rolling_noise: ok (speed study of 4 speeds, the slowest (120 km/h): 9000 steps"))
+      << c.output;
+  // At 3 km/h the study's slowest run has 360 k steps (about 1.1 GiB): above a 500 MB budget, named.
+  const auto big = run_cli({"check", "cases/urban_rolling_noise.toml", "--set", "run.speeds=[\"3 km/h\", \"120 km/h\"]",
+                            "--set", "run.max_memory=\"500 MB\""});
+  EXPECT_EQ(big.rc, 5) << big.output;
+  EXPECT_TRUE(contains(big.output, "speed study of 2 speeds, the slowest (3 km/h)")) << big.output;
+  EXPECT_TRUE(contains(big.output, "run.max_memory = \"500 MB\": the time-domain run needs")) << big.output;
+}
