@@ -19,17 +19,22 @@ def test_compare_can_fail():
         compare({"a": [1, 2]}, {"a": [1]})
 
 
+def run_cli(cli, case, out, overrides):
+    """railnoise run CASE --out OUT --quiet with each override as --set (lists as JSON, like TOML arrays)."""
+    command = [str(cli), "run", case, "--out", str(out), "--quiet"]
+    for key, value in overrides.items():
+        command += ["--set", f"{key}={value if isinstance(value, str) else json.dumps(value)}"]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+
+
 @pytest.fixture(scope="module")
 def both(cli, tmp_path_factory, flat_run):
     """The shared shortened wheel-flat run (rn.run) written by Python and by the CLI with the same --set overrides."""
     root = tmp_path_factory.mktemp("write")
     py_dir, cli_dir = root / "py", root / "cli"
     files = flat_run.write(py_dir)
-    command = [str(cli), "run", "wheel_flat_150kmh", "--out", str(cli_dir), "--quiet"]
-    for key, value in SHORT_FLAT.items():
-        command += ["--set", f"{key}={value}"]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
+    run_cli(cli, "wheel_flat_150kmh", cli_dir, SHORT_FLAT)
     return files, py_dir, cli_dir
 
 
@@ -61,11 +66,7 @@ def test_resolved_case_agrees_with_the_cli(both):
 def test_frequency_domain_write_agrees_with_the_cli(cli, tmp_path, urban_frequency_run):
     py_dir, cli_dir = tmp_path / "py", tmp_path / "cli"
     files = urban_frequency_run.write(py_dir)
-    command = [str(cli), "run", "urban_rolling_noise", "--out", str(cli_dir), "--quiet"]
-    for key, value in URBAN_FREQUENCY.items():
-        command += ["--set", f"{key}={value if isinstance(value, str) else json.dumps(value)}"]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
+    run_cli(cli, "urban_rolling_noise", cli_dir, URBAN_FREQUENCY)
     assert sorted(files) == sorted(p.name for p in cli_dir.iterdir())
     compare(json.loads((py_dir / "summary.json").read_text()), json.loads((cli_dir / "summary.json").read_text()))
     for name in files:

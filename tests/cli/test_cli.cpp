@@ -1101,3 +1101,13 @@ TEST_F(Cli, ASpeedStudyIsSizedAtItsSlowestSpeed) {
   EXPECT_TRUE(contains(big.output, "speed study of 2 speeds, the slowest (3 km/h)")) << big.output;
   EXPECT_TRUE(contains(big.output, "run.max_memory = \"500 MB\": the time-domain run needs")) << big.output;
 }
+
+TEST_F(Cli, ASpeedStudyPointAboveTheBudgetKeepsExitCodeFive) {
+  // The point's error is re-thrown with its speed: it must stay a ResourceError (exit 5, not 2).
+  const fs::path out = dir_ / "study";
+  const auto r = run_cli({"run", "cases/urban_rolling_noise.toml", "--quiet", "--out", out.string(), "--set",
+                          "run.speeds=[\"120 km/h\", \"3 km/h\"]", "--set", "run.max_memory=\"500 MB\""});
+  EXPECT_EQ(r.rc, 5) << r.output;
+  EXPECT_TRUE(contains(r.output, "speed study, point 3 km/h: the time-domain run needs")) << r.output;
+  EXPECT_TRUE(fs::exists(fs::path(out.string() + ".incomplete") / "speed_120kmh" / "summary.json"));
+}

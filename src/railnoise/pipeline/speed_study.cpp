@@ -18,20 +18,15 @@ namespace {
 double kmh_value(double v) { return std::round(v * 36e3) / 1e4; }  // m/s -> km/h, to 1e-4
 std::string kmh(double v) { return fmt::format("{:g} km/h", kmh_value(v)); }
 
-// One point of the study; its errors say which point failed.
-RunResult run_point(const config::Case& c, const RunOptions& o, std::optional<CaseSpectra>& spectra, double v) {
-  const std::string point = "speed study, point " + kmh(v);
-  try {
-    return run_with_spectra(c, o, &spectra);
-  } catch (const InputError& e) {
-    std::vector<Diagnostic> ds = e.diagnostics();
-    for (auto& d : ds) d.rule = point + ": " + d.rule;
-    throw InputError(ds);
-  } catch (const NumericalError& e) {
-    throw NumericalError(point + ": " + e.what());
-  }
+// The error of a failed point: prefix on every rule (which point), suffix on the last (where the
+// finished points are); a ResourceError stays one (exit code 5).
+[[noreturn]] void rethrow_for_point(const InputError& e, const std::string& prefix, const std::string& suffix) {
+  std::vector<Diagnostic> ds = e.diagnostics();
+  for (auto& d : ds) d.rule = prefix + ": " + d.rule;
+  ds.back().rule += suffix;
+  if (dynamic_cast<const ResourceError*>(&e)) throw ResourceError(ds);
+  throw InputError(ds);
 }
-
 
 // A failed study keeps its finished points in <dir>.incomplete/ with study_status.json: which
 // speeds finished, which failed and why, and the override that runs the rest. Returns the note
@@ -71,25 +66,25 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
     ci.run.speed_m_per_s = v;
     ci.run.speeds_m_per_s.clear();
     if (o.message) o.message(fmt::format("speed study: {:.1f} km/h", v * 3.6));
+    const std::string point = "speed study, point " + kmh(v);
+    output::StagedFolder* staged = folder ? &*folder : nullptr;
     std::optional<RunResult> done;
     try {
-      done.emplace(run_point(ci, o, spectra, v));
+      done.emplace(run_with_spectra(ci, o, &spectra));
     } catch (const InputError& e) {
-      const std::string note = keep_finished_points(folder ? &*folder : nullptr, dir, c, st, e.what());
-      std::vector<Diagnostic> ds = e.diagnostics();
-      ds.back().rule += note;
-      if (dynamic_cast<const ResourceError*>(&e)) throw ResourceError(ds);
-      throw InputError(ds);
+      rethrow_for_point(e, point, keep_finished_points(staged, dir, c, st, point + ": " + e.what()));
     } catch (const NumericalError& e) {
-      throw NumericalError(e.what() + keep_finished_points(folder ? &*folder : nullptr, dir, c, st, e.what()));
+      const std::string what = point + ": " + e.what();
+      throw NumericalError(what + keep_finished_points(staged, dir, c, st, what));
     }
     const RunResult& r = *done;
+    const std::string subfolder = fmt::format("speed_{:g}kmh", std::round(v * 36) / 10);
     study::SpeedPoint p;
     p.speed_m_per_s = v;
-    p.directory = dir.empty() ? std::string() : fmt::format("{}/speed_{:g}kmh", dir, std::round(v * 36) / 10);
+    p.directory = dir.empty() ? std::string() : dir + "/" + subfolder;
     p.sound = *r.sound;
     if (r.solution.time && !r.solution.time->wheels.empty()) p.peak_force_N = r.solution.time->wheels[0].peak_force_N;
-    if (folder) write(r, fmt::format("{}/speed_{:g}kmh", folder->path(), std::round(v * 36) / 10));
+    if (folder) write(r, folder->path() + "/" + subfolder);
     st.points.push_back(std::move(p));
   }
   study::fit_series(st);

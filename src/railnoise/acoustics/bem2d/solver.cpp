@@ -150,6 +150,20 @@ cdouble tangential_grad(Point x, Point t, Point v, double k) {
 Point mirror(Point p, double zg) { return {p.y, 2.0 * zg - p.z}; }
 Point mirror_dir(Point n) { return {n.y, -n.z}; }
 
+// L and M of element e at a point x off the boundary (a CHIEF or field point), with the image
+// element below the ground plane z = zg weighted by the reflection factor R (0: no ground).
+Integrals integrals_at_point(Point x, const Element& e, double k, double R, double zg) {
+  Integrals in;
+  integrate_regular(x, {0.0, 0.0}, e.a, e.b, e.normal, k, 0, in);
+  if (R != 0.0) {
+    Integrals im;
+    integrate_regular(x, {0.0, 0.0}, mirror(e.a, zg), mirror(e.b, zg), mirror_dir(e.normal), k, 0, im);
+    in.L += R * im.L;
+    in.M += R * im.M;
+  }
+  return in;
+}
+
 double image_coefficient(GroundType t) {
   switch (t) {
     case GroundType::none: return 0.0;
@@ -251,14 +265,7 @@ void chief_row(const RowContext& ctx, Point x, Eigen::Index row, Eigen::MatrixXc
   const double k = ctx.k, R = ctx.R, zg = ctx.zg;
   for (std::size_t j = 0; j < ctx.el.size(); ++j) {
     const Element& ej = ctx.el[j];
-    Integrals in;
-    integrate_regular(x, {0.0, 0.0}, ej.a, ej.b, ej.normal, k, 0, in);
-    if (R != 0.0) {
-      Integrals im;
-      integrate_regular(x, {0.0, 0.0}, mirror(ej.a, zg), mirror(ej.b, zg), mirror_dir(ej.normal), k, 0, im);
-      in.L += R * im.L;
-      in.M += R * im.M;
-    }
+    const Integrals in = integrals_at_point(x, ej, k, R, zg);
     A(row, j) = in.M;
     B(row, j) = in.L;
   }
@@ -420,14 +427,7 @@ std::vector<cdouble> Solver::field_pressure(const Solution& s, const std::vector
     cdouble p = 0.0;
     for (std::size_t j = 0; j < mesh_.elements.size(); ++j) {
       const Element& e = mesh_.elements[j];
-      Integrals in;
-      integrate_regular(x, {0.0, 0.0}, e.a, e.b, e.normal, k_, 0, in);
-      if (R != 0.0) {
-        Integrals im;
-        integrate_regular(x, {0.0, 0.0}, mirror(e.a, zg), mirror(e.b, zg), mirror_dir(e.normal), k_, 0, im);
-        in.L += R * im.L;
-        in.M += R * im.M;
-      }
+      const Integrals in = integrals_at_point(x, e, k_, R, zg);
       const cdouble q = kI * omega * rho * s.normal_velocity[j];
       p += s.pressure[j] * in.M - q * in.L;
     }
