@@ -3,8 +3,10 @@
 // 50 mm flats on a 0.46 m wheel peak at 0.680 mm (new, cusp) and 0.330 mm (rounded).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "railnoise/excitation/rolling_circle.hpp"
 
@@ -75,4 +77,102 @@ TEST(RollingCircle, TheSearchIsBoundedForAnyProfileHeight) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(s, 10.0) << "the rolling-circle search is not bounded";
   EXPECT_EQ(traj.drop_m.size(), 100u);
+}
+
+// ---- The tabulated search (RailHeightTable) against the direct one ---------------------------
+
+namespace {
+
+// A rough rail (a profile sampled every 0.7 mm, 30 um), a joint gap of 4 mm with a 0.3 mm step
+// and a 1 mm dip at x = 0, under a wheel with a 50 mm new flat and one without.
+struct RoughJoint {
+  RailSurface rail;
+  WheelSurface flat{0.46}, round{0.46};
+  RoughJoint() {
+    std::vector<double> x, z;
+    for (int i = 0; i <= 6000; ++i) {
+      x.push_back(-2.0 + 7e-4 * i);
+      z.push_back(30e-6 * std::sin(37.0 * x.back()) + 8e-6 * std::sin(913.0 * x.back() + 0.3));
+    }
+    rail.add_profile(x, z);
+    rail.add_gap(-0.002, 0.002);
+    rail.add_step(0.0, 3e-4);
+    rail.add_cosine_dip(0.0, 1e-3, 0.2);
+    flat.add_new_flat(0.0, 0.05);
+  }
+};
+
+// Every position of both trajectories equals the direct search at that position, to the bit.
+void expect_direct(const std::vector<RollingCircle>& wheels, const std::vector<double>& X0, double dX,
+                   const std::vector<Trajectory>& got) {
+  ASSERT_EQ(got.size(), wheels.size());
+  std::size_t differ = 0;
+  for (std::size_t w = 0; w < wheels.size(); ++w)
+    for (std::size_t n = 0; n < got[w].drop_m.size(); ++n) {
+      const auto g = wheels[w].at(X0[w] + dX * static_cast<double>(n));
+      if (g.drop_m != got[w].drop_m[n] || g.contact_x_m != got[w].contact_x_m[n]) ++differ;
+    }
+  EXPECT_EQ(differ, 0u) << "positions where the tabulated search differs from the direct one";
+}
+
+}  // namespace
+
+TEST(RollingCircle, TheTabulatedSearchGivesTheDirectOneExactly) {
+  const RoughJoint s;
+  const std::vector<RollingCircle> wheels{RollingCircle(s.rail, s.flat, -0.05), RollingCircle(s.rail, s.round, 0.0)};
+  // Over the joint: the flat strikes at X = -0.05 m + k 2 pi R, the wheels bridge the gap.
+  const std::vector<double> X0{-0.3, -0.25};
+  const double dX = 4.4e-4;
+  const auto t = sample_trajectories(wheels, X0, dX, 1300);
+  expect_direct(wheels, X0, dX, t);
+  // The joint is in there: a drop into the dip, the flat's cusp.
+  EXPECT_GT(*std::max_element(t[0].drop_m.begin(), t[0].drop_m.end()), 0.5e-3);
+  EXPECT_GT(*std::max_element(t[1].drop_m.begin(), t[1].drop_m.end()), 0.2e-3);
+}
+
+TEST(RollingCircle, TablesOneAfterTheOtherGiveTheSameTrajectories) {
+  // Tables of at most 4000 entries (some 0.18 m) over a 1.3 m stretch: about ten of them, each
+  // serving the positions whose window it covers; the direct search where none can.
+  const RoughJoint s;
+  const std::vector<RollingCircle> wheels{RollingCircle(s.rail, s.flat, -0.05), RollingCircle(s.rail, s.round, 0.0)};
+  const std::vector<double> X0{-0.6, -0.1};
+  const double dX = 1.1e-3;
+  std::vector<double> fractions;
+  const auto t = sample_trajectories(wheels, X0, dX, 700, [&](double f) { fractions.push_back(f); }, 4000);
+  expect_direct(wheels, X0, dX, t);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_EQ(fractions.back(), 1.0);
+  EXPECT_GE(fractions.size(), 100u);
+  // No table holds even one window (a window needs some 2000 entries here): the direct search.
+  expect_direct(wheels, X0, dX, sample_trajectories(wheels, X0, dX, 50, {}, 500));
+}
+
+TEST(RollingCircle, TheTableReadsTheRailAsHeightDoes) {
+  const RoughJoint s;
+  const RailHeightTable t(s.rail, 5e-5, -0.5, 0.5);
+  ASSERT_TRUE(t.covers(-0.5, 0.5));
+  EXPECT_FALSE(t.covers(-0.5001, 0.0));
+  EXPECT_EQ(t.first_k(), -10000);
+  ASSERT_EQ(t.grid().height.size(), 20001u);
+  for (std::size_t i = 0; i < t.grid().height.size(); ++i) {
+    const double x = (t.first_k() + static_cast<double>(i)) * 5e-5;
+    const double h = t.grid().height[i];
+    if (s.rail.has_rail(x)) {
+      ASSERT_EQ(h, s.rail.height(x)) << x;
+    } else {
+      ASSERT_EQ(h, -std::numeric_limits<double>::infinity()) << x;
+    }
+  }
+  const auto& px = s.rail.profile_x(0);
+  const auto& samples = t.samples(0).height;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double x = px[t.first_sample(0) + i];
+    ASSERT_GE(x, -0.5);
+    ASSERT_LE(x, 0.5);
+    if (s.rail.has_rail(x)) {
+      ASSERT_EQ(samples[i], s.rail.height(x)) << x;
+    }
+  }
+  EXPECT_EQ(RailHeightTable::entries(s.rail, 5e-5, -0.5, 0.5),
+            20001u + 626u + samples.size() + (samples.size() + 31) / 32);
 }

@@ -8,12 +8,17 @@
 namespace railnoise::excitation {
 
 namespace {
-double interpolate(const std::vector<double>& x, const std::vector<double>& z, double xv) {
+// Linear between the samples of the interval [x[i-1], x[i]) that holds xv (i: the first sample
+// beyond xv), 0 outside the samples.
+double interpolate_in(const std::vector<double>& x, const std::vector<double>& z, double xv, std::size_t i) {
   if (xv <= x.front() || xv >= x.back()) return 0.0;
-  auto it = std::upper_bound(x.begin(), x.end(), xv);
-  const std::size_t i = static_cast<std::size_t>(it - x.begin());
   const double t = (xv - x[i - 1]) / (x[i] - x[i - 1]);
   return z[i - 1] + t * (z[i] - z[i - 1]);
+}
+double interpolate(const std::vector<double>& x, const std::vector<double>& z, double xv) {
+  if (xv <= x.front() || xv >= x.back()) return 0.0;
+  const auto it = std::upper_bound(x.begin(), x.end(), xv);
+  return interpolate_in(x, z, xv, static_cast<std::size_t>(it - x.begin()));
 }
 double positive_mod(double a, double m) {
   double r = std::fmod(a, m);
@@ -39,15 +44,29 @@ bool RailSurface::has_rail(double x) const {
   return true;
 }
 
-double RailSurface::height(double x) const {
+template <class ProfileValue>
+double RailSurface::height_with(double x, ProfileValue&& profile_value) const {
   double h = 0.0;
   for (const auto& s : steps_)
     if (x > s.x) h += s.h;
   for (const auto& d : dips_)
     if (std::abs(x - d.x) < 0.5 * d.length)
       h -= 0.5 * d.depth * (1.0 + std::cos(2.0 * std::numbers::pi * (x - d.x) / d.length));
-  for (const auto& p : profiles_) h += interpolate(p.x, p.z, x);
+  for (std::size_t p = 0; p < profiles_.size(); ++p) h += profile_value(p, x);
   return h;
+}
+
+double RailSurface::height(double x) const {
+  return height_with(x, [this](std::size_t p, double xv) { return interpolate(profiles_[p].x, profiles_[p].z, xv); });
+}
+
+double RailSurface::Sweep::height(double x) {
+  return rail_.height_with(x, [this](std::size_t p, double xv) {
+    const Sampled& s = rail_.profiles_[p];
+    std::size_t& i = next_[p];  // moves to upper_bound(xv): the x are increasing, and so are the calls
+    while (i < s.x.size() && s.x[i] <= xv) ++i;
+    return interpolate_in(s.x, s.z, xv, i);
+  });
 }
 
 bool RailSurface::featureless(double a, double b) const {
@@ -65,6 +84,14 @@ bool RailSurface::featureless(double a, double b) const {
 }
 
 void RailSurface::feature_points(double a, double b, std::vector<double>& out) const {
+  corner_points(a, b, out);
+  for (const auto& p : profiles_) {
+    auto lo = std::lower_bound(p.x.begin(), p.x.end(), a);
+    for (auto it = lo; it != p.x.end() && *it <= b; ++it) out.push_back(*it);
+  }
+}
+
+void RailSurface::corner_points(double a, double b, std::vector<double>& out) const {
   for (auto [ga, gb] : gaps_) {
     if (ga >= a && ga <= b) out.push_back(ga);
     if (gb >= a && gb <= b) out.push_back(gb);
@@ -74,10 +101,6 @@ void RailSurface::feature_points(double a, double b, std::vector<double>& out) c
       out.push_back(s.x);
       out.push_back(std::nextafter(s.x, 1e300));
     }
-  for (const auto& p : profiles_) {
-    auto lo = std::lower_bound(p.x.begin(), p.x.end(), a);
-    for (auto it = lo; it != p.x.end() && *it <= b; ++it) out.push_back(*it);
-  }
 }
 
 double RailSurface::max_height_range() const {

@@ -2,6 +2,7 @@
 // Running-surface geometry of rail and wheel, the input of the rolling-circle pre-processing.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,21 +15,41 @@ class RailSurface {
   void add_gap(double x_begin, double x_end);
   void add_step(double x, double height);          // +height for x > x
   void add_cosine_dip(double x_centre, double depth, double length);
-  void add_profile(std::vector<double> x, std::vector<double> z);  // linear, zero outside
+  void add_profile(std::vector<double> x, std::vector<double> z);  // linear, zero outside; x increasing
 
   bool has_rail(double x) const;  // false inside a gap
   double height(double x) const;  // 0 where nothing is defined
   // Whether anything departs from a flat continuous rail in [a, b].
   bool featureless(double a, double b) const;
-  // Points where the surface has corners or samples in [a, b] (gap edges, step, profile samples).
+  // Points where the surface has corners or samples in [a, b] (gap edges, step, profile samples):
+  // corner_points (gap edges, then the steps), then each profile's samples in [a, b].
   void feature_points(double a, double b, std::vector<double>& out) const;
+  void corner_points(double a, double b, std::vector<double>& out) const;
   double max_height_range() const;  // bound on max - min height (for the search window)
   double max_gap() const;
+  // The profiles' sample positions (for tables of the heights there, see rail_height_table.hpp).
+  std::size_t profile_count() const { return profiles_.size(); }
+  const std::vector<double>& profile_x(std::size_t p) const { return profiles_[p].x; }
+
+  // height(x) at non-decreasing x without a search per call: one moving index per profile.
+  // Gives exactly height(x) (the same interval, the same arithmetic).
+  class Sweep {
+   public:
+    explicit Sweep(const RailSurface& rail) : rail_(rail), next_(rail.profiles_.size(), 0) {}
+    double height(double x);
+
+   private:
+    const RailSurface& rail_;
+    std::vector<std::size_t> next_;  // per profile: the first sample beyond the last x
+  };
 
  private:
   struct Step { double x, h; };
   struct Dip { double x, depth, length; };
   struct Sampled { std::vector<double> x, z; };
+  // The height with profile p's contribution at x given by profile_value(p, x).
+  template <class ProfileValue>
+  double height_with(double x, ProfileValue&& profile_value) const;
   std::vector<std::pair<double, double>> gaps_;
   std::vector<Step> steps_;
   std::vector<Dip> dips_;

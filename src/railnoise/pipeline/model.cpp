@@ -74,14 +74,15 @@ void build_settings_and_trajectories(Model& m, bool explicit_scheme, double dt,
   S.steps = static_cast<std::size_t>(std::ceil(c.run.travel_distance_m / (c.run.speed_m_per_s * dt) - 1e-9));
   S.record_every = c.output.sample_every;
   if (m.frequency_domain()) return;
-  const std::size_t wheels = m.vehicle.wheel_dofs.size();
-  for (std::size_t w = 0; w < wheels; ++w) {
-    excitation::RollingCircle rc(m.rail_surface, m.wheel_surfaces[w], c.vehicle.flat_reference_x_m);
-    auto wheel_progress = [&](double f) { progress((static_cast<double>(w) + f) / static_cast<double>(wheels)); };
-    m.interaction.trajectories.push_back(
-        excitation::sample_trajectory(rc, c.run.start_position_m - m.vehicle.wheel_offset_m[w], c.run.speed_m_per_s * dt,
-                                      S.steps + 1, progress ? std::function<void(double)>(wheel_progress) : nullptr));
+  // All wheels at once: they read one table of the rail's heights (excitation::sample_trajectories).
+  std::vector<excitation::RollingCircle> circles;
+  std::vector<double> starts;
+  for (std::size_t w = 0; w < m.vehicle.wheel_dofs.size(); ++w) {
+    circles.emplace_back(m.rail_surface, m.wheel_surfaces[w], c.vehicle.flat_reference_x_m);
+    starts.push_back(c.run.start_position_m - m.vehicle.wheel_offset_m[w]);
   }
+  m.interaction.trajectories =
+      excitation::sample_trajectories(circles, starts, c.run.speed_m_per_s * dt, S.steps + 1, progress);
 }
 
 Probe probe_of(Model& m, std::size_t i, std::vector<Diagnostic>& problems) {

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The estimates count what the stages allocate (see dynamics/simulate.cpp's Recorder, the
-// trajectories of excitation/rolling_circle, output::time_history_csv) and time it with costs
-// measured on the bundled cases (bench/README.md: "Resource estimates"). They are meant to be
-// within a factor of two of the measured peak, and on the high side; tests/pipeline/
-// test_resources.cpp checks that against the peak resident memory the operating system reports.
+// trajectories of excitation/rolling_circle and its table of rail heights,
+// output::time_history_csv) and time it with costs measured on the bundled cases
+// (bench/README.md: "Resource estimates"). They are meant to be within a factor of two of the
+// measured peak, and on the high side; tests/pipeline/test_resources.cpp checks that against the
+// peak resident memory the operating system reports.
 #include "railnoise/pipeline/resources.hpp"
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "railnoise/acoustics/bem2d/bands.hpp"
 #include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/core/error.hpp"
+#include "railnoise/excitation/rail_height_table.hpp"
 #include "railnoise/pipeline/model.hpp"
 
 namespace railnoise::pipeline {
@@ -118,8 +120,11 @@ ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSiz
   const double recorded = 8 * rows * channels + 16 * rows * csv_values;
   const double trajectories = 16 * W * (n.steps + 1);
   const double run = recorded + trajectories + track_bytes(n.dofs, n.half_bandwidth) + 48 * rows;
+  // The rolling-circle search's table of rail heights while the trajectories are sampled (one
+  // at a time, at most this size: a longer stretch takes several in turn).
+  const double geometry_table = excitation::RailHeightTable::kMaxBytes;
   const BemCost bem = n.sound ? bem_cost(c) : BemCost{};
-  e.memory_bytes = kProcessBaseBytes + (n.second_run ? 2 : 1) * run + bem.bytes;
+  e.memory_bytes = kProcessBaseBytes + (n.second_run ? 2 : 1) * run + geometry_table + bem.bytes;
   const double per_step = n.explicit_scheme ? kCentralDifferenceSecondsPerDofStep : kNewmarkSecondsPerDofStep;
   e.seconds = (n.second_run ? 2 : 1) * (n.steps * n.dofs * per_step + post_seconds_per_value(rows) * rows * channels) +
               bem.seconds;
