@@ -29,6 +29,11 @@ void visit(FieldVisitor& v, RunOptions& o) {
   v.text("scheme", o.scheme, {"newmark", "central_difference"},
          "time integration: newmark (average acceleration, unconditionally stable) or "
          "central_difference (explicit, lumped mass, seed 000's scheme)");
+  v.optional_quantity("threads", o.threads, kDimensionless, in_range(1, 1024),
+                      "speed study: how many points run at once, each on its own thread (a whole number); "
+                      "auto = the machine's hardware threads. Either way at most as many as the memory budget "
+                      "(run.max_memory) holds of the largest point; the results are those of one point after "
+                      "the other");
   v.text("max_memory", o.max_memory, {},
          "memory budget of a run, e.g. \"8 GiB\" or \"500 MB\"; auto = half of this machine's memory. "
          "check and run estimate the peak memory and refuse a run above the budget (exit code 5), "

@@ -42,6 +42,7 @@ struct RunOptions {
   std::optional<double> time_step_s;          // auto: from max_frequency (and stability)
   std::optional<double> track_extension_m;    // auto: from the track decay rate
   std::string scheme = "newmark";             // newmark | central_difference
+  std::optional<double> threads;              // speed study: points at a time; auto (nullopt): the cores
   std::vector<double> speeds_m_per_s;         // speed study: one run per speed (empty: run.speed only)
   std::string domain = "time";                // time | frequency (rolling noise from roughness)
   std::string max_memory = "auto";            // memory budget ("8 GiB"); auto: half the machine's

@@ -95,7 +95,12 @@ RunResult run(const config::Case& c, const RunOptions& o) {
 
 RunResult run_with_spectra(const config::Case& c, const RunOptions& o, std::optional<CaseSpectra>* spectra) {
   const auto t0 = std::chrono::steady_clock::now();
-  RunResult r{build(c, o.geometry_progress), {}, {}, {}, {}, {}, 0};
+  return run_built(build(c, o.geometry_progress), o, spectra, t0);
+}
+
+RunResult run_built(Model model, const RunOptions& o, std::optional<CaseSpectra>* spectra,
+                    std::chrono::steady_clock::time_point t0) {
+  RunResult r{std::move(model), {}, {}, {}, {}, {}, 0};
   r.warnings = r.model.warnings;
   if (o.built) o.built(r.model);
   r.solution = solve(r.model, o.progress, spectra);

@@ -10,6 +10,7 @@
 // print: progress and notes go to the callbacks of RunOptions.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
@@ -87,6 +88,11 @@ RunResult run(const config::Case& c, const RunOptions& options = {});
 // The same for any case (run.speeds is not looked at), reusing the frequency-domain receptances
 // held in *spectra (see solve); the speed study runs each speed through it.
 RunResult run_with_spectra(const config::Case& c, const RunOptions& options, std::optional<CaseSpectra>* spectra);
+// The rest of run_with_spectra for a model already built (options.built is called first);
+// `started`: when its build began (the run's wall time counts from there). The speed study sizes
+// its largest point by building it, then runs it through this.
+RunResult run_built(Model model, const RunOptions& options, std::optional<CaseSpectra>* spectra,
+                    std::chrono::steady_clock::time_point started);
 
 // The results folder: --out, else output.directory, else results/<name>.
 std::string results_directory(const config::Case& c, const std::string& out_option = "");
@@ -102,6 +108,10 @@ std::string summary_json(const Model& m, const Solution& s, const acoustics::Sou
 
 // The case at each speed of run.speeds (sound must be enabled): each run's results into
 // <dir>/speed_<V>kmh/, then speed_study.csv and speed_study.json into dir (dir "": no files).
+// The points run on up to run.threads threads, as many as the memory budget holds at once
+// (speed_study.cpp); the results, the files and the errors are those of one point after the
+// other. The callbacks of `options` are called from one thread at a time (not always the
+// caller's): notes as they come, progress in speed order (see speed_study.cpp).
 study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir, const RunOptions& options = {});
 
 // The virtual hammer test of the track of a case (railnoise frf).
