@@ -261,8 +261,12 @@ void visit(FieldVisitor& v, ProbeOptions& o) {
 void visit(FieldVisitor& v, OutputOptions& o) {
   v.text("directory", o.directory, {}, "results folder; default results/<case name>");
   v.integer("sample_every", o.sample_every, in_range(1, 1e6),
-            "write every n-th time step to time_history.csv");
-  visit_array(v, "probes", o.probes, "extra response points written to time_history.csv");
+            "write every n-th time step to the time history (time_history.csv, time_history/)");
+  v.text("time_history_format", o.time_history_format, {"csv", "npy", "both"},
+         "csv: time_history.csv (10 significant digits); npy: the folder time_history/ with one NumPy .npy "
+         "file per column (float64, exact; numpy.load reads it) and columns.json (column name -> file, unit); "
+         "both: time_history.csv and time_history/");
+  visit_array(v, "probes", o.probes, "extra response points written to the time history");
 }
 
 void visit(FieldVisitor& v, FrfOptions& o) {

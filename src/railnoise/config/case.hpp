@@ -59,6 +59,7 @@ struct ProbeOptions {
 struct OutputOptions {
   std::string directory;  // default results/<case name>
   int sample_every = 1;   // write every n-th time step to time_history.csv
+  std::string time_history_format = "csv";  // csv | npy (folder time_history/) | both
   std::vector<ProbeOptions> probes;
 };
 

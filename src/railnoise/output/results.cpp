@@ -3,10 +3,12 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "railnoise/core/error.hpp"
@@ -25,24 +27,56 @@ void create_folder(const fs::path& dir) {
 
 }  // namespace
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-  const fs::path p(path);
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".partial") {
+  const fs::path p(path_);
   if (p.has_parent_path()) create_folder(p.parent_path());
-  const fs::path tmp = p.string() + ".partial";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw IoError(fmt::format("{}: cannot write this file (check the results folder)", path));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(tmp);
-      throw IoError(fmt::format("{}: writing failed (disk full?)", path));
-    }
-  }
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw IoError(fmt::format("{}: cannot write this file (check the results folder)", path_));
+}
+
+AtomicFile::~AtomicFile() { discard(); }
+
+void AtomicFile::discard() noexcept {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  fd_ = -1;
   std::error_code ec;
-  fs::rename(tmp, p, ec);
-  if (ec) throw IoError(fmt::format("{}: cannot replace the file: {}", path, ec.message()));
+  fs::remove(tmp_, ec);
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  RAILNOISE_ASSERT(fd_ >= 0, "AtomicFile::write after commit");
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd_, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      discard();
+      throw IoError(fmt::format("{}: writing failed (disk full?)", path_));
+    }
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+}
+
+void AtomicFile::commit() {
+  RAILNOISE_ASSERT(fd_ >= 0, "AtomicFile::commit twice");
+  const int closed = ::close(fd_);  // close reports late write errors (e.g. on network file systems)
+  fd_ = -1;
+  std::error_code ec;
+  if (closed != 0) {
+    fs::remove(tmp_, ec);
+    throw IoError(fmt::format("{}: writing failed (disk full?)", path_));
+  }
+  fs::rename(tmp_, path_, ec);
+  if (!ec) return;
+  std::error_code ignored;
+  fs::remove(tmp_, ignored);
+  throw IoError(fmt::format("{}: cannot replace the file: {}", path_, ec.message()));
+}
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  AtomicFile f(path);
+  f.write(content);
+  f.commit();
 }
 
 namespace {
@@ -132,50 +166,6 @@ void check_results_folder(const std::string& dir) {
   }
   std::error_code ec;
   fs::remove(probe, ec);
-}
-
-namespace {
-void append_row(std::string& out, const std::vector<const std::vector<double>*>& cols, std::size_t i) {
-  for (std::size_t c = 0; c < cols.size(); ++c) {
-    if (c) out += ',';
-    fmt::format_to(std::back_inserter(out), "{:.10g}", (*cols[c])[i]);
-  }
-  out += '\n';
-}
-}  // namespace
-
-std::string time_history_csv(const dynamics::InteractionResult& r) {
-  std::vector<std::string> names = {"t_s"};
-  std::vector<const std::vector<double>*> cols = {&r.t_s};
-  auto add = [&](const std::string& n, const std::vector<double>& c) {
-    names.push_back(n);
-    cols.push_back(&c);
-  };
-  for (const auto& w : r.wheels) {
-    add(fmt::format("x_wheel_m[{}]", w.name), w.x_wheel_m);
-    add(fmt::format("x_contact_m[{}]", w.name), w.x_contact_m);
-    add(fmt::format("excitation_drop_m[{}]", w.name), w.drop_m);
-    add(fmt::format("contact_force_N[{}]", w.name), w.force_N);
-    add(fmt::format("wheel_displacement_m[{}]", w.name), w.wheel.u);
-    add(fmt::format("wheel_velocity_m_per_s[{}]", w.name), w.wheel.v);
-    add(fmt::format("wheel_acceleration_m_per_s2[{}]", w.name), w.wheel.a);
-    add(fmt::format("rail_displacement_m[{}]", w.name), w.rail.u);
-    add(fmt::format("rail_velocity_m_per_s[{}]", w.name), w.rail.v);
-    add(fmt::format("rail_acceleration_m_per_s2[{}]", w.name), w.rail.a);
-  }
-  for (std::size_t k = 0; k < r.probes.size(); ++k) {
-    add(fmt::format("displacement_m[{}]", r.probe_names[k]), r.probes[k].u);
-    add(fmt::format("velocity_m_per_s[{}]", r.probe_names[k]), r.probes[k].v);
-    add(fmt::format("acceleration_m_per_s2[{}]", r.probe_names[k]), r.probes[k].a);
-  }
-  std::string out;
-  out.reserve(r.t_s.size() * cols.size() * 14);
-  out += "# railnoise time history: displacements positive downward; rail values at each wheel's "
-         "contact point; excitation_drop_m is the rigid-wheel centre drop over the defects\n";
-  for (std::size_t c = 0; c < names.size(); ++c) out += (c ? "," : "") + names[c];
-  out += '\n';
-  for (std::size_t i = 0; i < r.t_s.size(); ++i) append_row(out, cols, i);
-  return out;
 }
 
 std::string frf_csv(const dynamics::FrfResult& r) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "railnoise/dynamics/frf.hpp"
 #include "railnoise/dynamics/interaction.hpp"
@@ -11,8 +12,26 @@
 
 namespace railnoise::output {
 
+// A file written in pieces and put in place atomically: the pieces go to "<path>.partial" (its
+// folder is created), which commit() renames to path. Destroyed without commit() (an error on the
+// way), it removes the partial file. Every failure is an IoError naming path.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  void write(std::string_view bytes);
+  void commit();
+
+ private:
+  void discard() noexcept;  // closes and removes the partial file
+  std::string path_, tmp_;
+  int fd_ = -1;
+};
+
 // Throws IoError (naming the path and the system's reason) when the file cannot be written.
-void write_file_atomic(const std::string& path, const std::string& content);
+void write_file_atomic(const std::string& path, std::string_view content);
 // A results folder is replaced as a whole: its files are written into a staging folder beside it
 // (".<name>.partial-<pid>"), which takes its place only when every file is written. A failed or
 // interrupted write leaves the old folder as it was; no file of an earlier run survives a new one.
@@ -41,7 +60,6 @@ class StagedFolder {
 // so that a bad --out is found before the computation. Creates the parent folders.
 void check_results_folder(const std::string& dir);
 
-std::string time_history_csv(const dynamics::InteractionResult& r);
 std::string frf_csv(const dynamics::FrfResult& r);
 
 }  // namespace railnoise::output

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The results folder of a run: case.resolved.toml, summary.json, time_history.csv, spectra.csv
-// and the sound files (time domain); case.resolved.toml, summary.json and the sound files
-// (frequency domain); frf.csv and frf_summary.json (hammer test).
+// The results folder of a run: case.resolved.toml, summary.json, time_history.csv and/or the
+// folder time_history/ (output.time_history_format), spectra.csv and the sound files (time
+// domain); case.resolved.toml, summary.json and the sound files (frequency domain); frf.csv and
+// frf_summary.json (hammer test).
 #include <fmt/format.h>
 
+#include <future>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -11,6 +13,7 @@
 #include "railnoise/output/results.hpp"
 #include "railnoise/output/sound_output.hpp"
 #include "railnoise/output/spectra.hpp"
+#include "railnoise/output/time_history.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
 #include "railnoise/signal/levels.hpp"
 
@@ -112,6 +115,22 @@ json summary_of(const Model& m, const Solution& s, const acoustics::SoundResult*
   return summary;
 }
 
+// time_history.csv and/or the folder time_history/ of .npy columns, as output.time_history_format
+// says; returns the names of the files written.
+std::vector<std::string> write_time_history(const Model& m, const dynamics::InteractionResult& r,
+                                            const std::string& dir) {
+  const std::string& format = m.resolved.output.time_history_format;
+  RAILNOISE_ASSERT(format == "csv" || format == "npy" || format == "both", "output.time_history_format is checked");
+  std::vector<std::string> files;
+  if (format != "npy") {
+    output::write_time_history_csv(dir + "/time_history.csv", r);
+    files.push_back("time_history.csv");
+  }
+  if (format != "csv")
+    for (const auto& f : output::write_time_history_npy(dir + "/time_history", r)) files.push_back("time_history/" + f);
+  return files;
+}
+
 // The sound files (and the comparison without the defects).
 void write_sound(const acoustics::SoundResult* sound, const acoustics::SoundResult* without, const std::string& dir,
                  std::vector<std::string>& files) {
@@ -140,22 +159,34 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
                                const acoustics::SoundResult* without, const std::string& final_dir) {
   check_same_model(m, s);
   output::StagedFolder folder(final_dir);
-  const std::string& dir = folder.path();
-  std::vector<std::string> files = {"summary.json"};
+  const std::string dir = folder.path();
+  // The time history, the largest file by far, is formatted and written on a second thread while
+  // this one computes the band spectra and writes the other files (bench/README.md: 77 -> 55 ms
+  // for the reference case when the second core is free); get() re-throws its error (an IoError
+  // naming the file). Should this thread throw first (its error is then the one reported), the
+  // future's destructor waits for the other thread before the folder's removes the staging folder.
+  std::future<std::vector<std::string>> history;
+  if (s.time) history = std::async(std::launch::async, [&m, &s, dir] { return write_time_history(m, *s.time, dir); });
   output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
   std::optional<output::BandTable> spectra;  // spectra.csv and summary.json's "spectra": one table
+  std::vector<std::string> others;
   if (s.time) {
     spectra = output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz);
-    output::write_file_atomic(dir + "/time_history.csv", output::time_history_csv(*s.time));
     output::write_file_atomic(dir + "/spectra.csv", output::spectra_csv(*spectra, m.resolved.name));
-    files.insert(files.end(), {"time_history.csv", "spectra.csv", "case.resolved.toml"});
-    write_sound(sound, without, dir, files);
+    others = {"spectra.csv", "case.resolved.toml"};
+    write_sound(sound, without, dir, others);
   } else {
-    write_sound(sound, nullptr, dir, files);
-    files.push_back("case.resolved.toml");
+    write_sound(sound, nullptr, dir, others);
+    others.push_back("case.resolved.toml");
   }
   output::write_file_atomic(dir + "/summary.json",
                             summary_of(m, s, sound, without, spectra ? &*spectra : nullptr).dump(2) + "\n");
+  std::vector<std::string> files = {"summary.json"};
+  if (history.valid()) {
+    const auto written = history.get();
+    files.insert(files.end(), written.begin(), written.end());
+  }
+  files.insert(files.end(), others.begin(), others.end());
   folder.commit();
   return files;
 }
