@@ -110,6 +110,7 @@ pipeline::RunOptions run_progress(bool quiet, double& sim_time) {
     fmt::print(stderr, "railnoise: {}: {} steps of {:.3g} s ({} scheme), {} DOFs, {} rail elements; {}\n",
                m.resolved.name, m.settings.steps, m.settings.dt_s, m.resolved.run.scheme, m.track->dof_count(),
                m.track->element_count(), estimate_line(m));
+    if (!m.scheme_choice.empty()) fmt::print(stderr, "railnoise: run.scheme = auto: {}\n", m.scheme_choice);
   };
   if (quiet) return o;
   o.geometry_progress = stage_progress("contact geometry");

@@ -40,9 +40,10 @@ def test_every_time_history_has_the_length_of_the_time_axis(flat_run):
     probe = flat_run.probes["rail_mid_span"]
     for a in (probe.displacement_m, probe.velocity_m_per_s, probe.acceleration_m_per_s2):
         assert a.shape == (n,) and not a.flags.writeable
-    # the wheel moves over the 0.6 m from -0.3 m
+    # the wheel moves over the 0.6 m from -0.3 m (the last step may end up to one step beyond)
     assert w.x_wheel_m[0] == pytest.approx(-0.3, abs=1e-9)
-    assert w.x_wheel_m[-1] == pytest.approx(0.3, abs=1e-6)
+    step = w.x_wheel_m[1] - w.x_wheel_m[0]
+    assert 0.3 - 1e-9 <= w.x_wheel_m[-1] < 0.3 + step
 
 
 def test_arrays_stay_valid_after_the_result_is_gone(flat_case):

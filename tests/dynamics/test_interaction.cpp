@@ -3,6 +3,8 @@
 // independence of the moving contact and convergence of a flat impact.
 #include <gtest/gtest.h>
 
+#include <Eigen/SparseCholesky>
+
 #include <cmath>
 #include <numbers>
 

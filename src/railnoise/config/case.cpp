@@ -15,7 +15,8 @@ void visit(FieldVisitor& v, RunOptions& o) {
              "highest frequency the run resolves: sets the element length and the time step");
   v.optional_quantity("time_step", o.time_step_s, kTime, positive(),
                       "time step; auto = 1/(20 max_frequency), and for central_difference at most "
-                      "0.9 times the stable limit. A user step above the stable limit is refused");
+                      "0.9 times the stable limit. With scheme = central_difference a user step above "
+                      "the stable limit is refused; with scheme = auto it selects newmark");
   v.optional_quantity("track_extension", o.track_extension_m, kLength, positive(),
                       "track beyond the travelled stretch on each side; auto = long enough that "
                       "waves reflected at the ends come back attenuated by at least 40 dB");
@@ -26,9 +27,12 @@ void visit(FieldVisitor& v, RunOptions& o) {
   v.text("domain", o.domain, {"time", "frequency"},
          "time: the nonlinear time-domain engine (impacts, roughness); frequency: the linear frequency-domain "
          "rolling-noise model (receptances, roughness, contact filter; docs/frequency.md), same outputs of sound");
-  v.text("scheme", o.scheme, {"newmark", "central_difference"},
-         "time integration: newmark (average acceleration, unconditionally stable) or "
-         "central_difference (explicit, lumped mass, seed 000's scheme)");
+  v.text("scheme", o.scheme, {"auto", "newmark", "central_difference"},
+         "time integration: newmark (average acceleration, unconditionally stable), "
+         "central_difference (explicit, lumped mass, seed 000's scheme) or auto: central_difference "
+         "where its lumped mass is accurate (at least 6 elements per bending wavelength at "
+         "max_frequency), a given time_step is stable and it is estimated faster, newmark otherwise; "
+         "the choice and why are written to case.resolved.toml and summary.json");
   v.optional_quantity("threads", o.threads, kDimensionless, in_range(1, 1024),
                       "speed study: how many points run at once, each on its own thread (a whole number); "
                       "auto = the machine's hardware threads. Either way at most as many as the memory budget "
@@ -148,7 +152,7 @@ void visit(FieldVisitor& v, TrackOptions& o) {
   v.quantity("elements_per_wavelength", o.elements_per_wavelength, kDimensionless, in_range(2, 100),
              "elements per rail bending wavelength at max_frequency (auto element length)");
   v.text("mass_matrix", o.mass_matrix, {"auto", "consistent", "lumped"},
-         "rail mass matrix; auto = consistent for newmark, lumped for central_difference");
+         "rail mass matrix; auto = consistent for newmark, lumped for central_difference (and scheme = auto tries the lumped one first)");
   visit_table(v, "support", o.support, "default rail pad, sleeper and ballast per rail seat");
   visit_array(v, "support_overrides", o.support_overrides,
               "per-sleeper properties (e.g. timber sleepers and baseplates at a joint)");

@@ -41,7 +41,7 @@ struct RunOptions {
   double max_frequency_Hz = 10e3;   // highest frequency the run must resolve
   std::optional<double> time_step_s;          // auto: from max_frequency (and stability)
   std::optional<double> track_extension_m;    // auto: from the track decay rate
-  std::string scheme = "newmark";             // newmark | central_difference
+  std::string scheme = "auto";                // auto | newmark | central_difference
   std::optional<double> threads;              // speed study: points at a time; auto (nullopt): the cores
   std::vector<double> speeds_m_per_s;         // speed study: one run per speed (empty: run.speed only)
   std::string domain = "time";                // time | frequency (rolling noise from roughness)

@@ -756,12 +756,13 @@ std::string find_case_file(const std::string& arg, const std::vector<std::string
                               "no such case file, and no bundled case of that name (see `railnoise cases`)"});
 }
 
-std::string write_resolved_case(Case c) {
+std::string write_resolved_case(Case c, const std::vector<std::string>& notes) {
   TomlTree root;
   Writer w(root);
   visit(w, c);
   std::string out =
       "# railnoise resolved case: every value used by the run, in SI units (unit in the comment).\n";
+  for (const auto& n : notes) out += "# " + escape_control_characters(n) + "\n";
   print_tree(root, "", false, out);
   return out;
 }

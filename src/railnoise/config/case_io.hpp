@@ -35,7 +35,8 @@ std::string find_case_file(const std::string& arg, const std::vector<std::string
 std::vector<std::string> case_folders(const std::vector<std::string>& extra_folders = {});
 
 // Every value of the case in SI, with units as comments: case.resolved.toml.
-std::string write_resolved_case(Case c);
+// `notes`: lines written as comments under the header (the engine's automatic choices and why).
+std::string write_resolved_case(Case c, const std::vector<std::string>& notes = {});
 
 // Markdown reference of every key (docs/case-format.md is this text).
 std::string case_format_reference();

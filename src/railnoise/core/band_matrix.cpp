@@ -150,6 +150,109 @@ void BandCholesky::solve_in_place(double* b) const {
               kd_ + 1, b, 1);
 }
 
+namespace {
+[[noreturn]] void throw_not_positive_definite(int info) {
+  throw NumericalError(fmt::format(
+      "the track system matrix is not positive definite (LAPACK dpbtrf info = {}); check that "
+      "every part of the track is supported",
+      info));
+}
+
+// Forward sweep L z = b over the rows i >= kd (the first kd rows have fewer terms).
+template <int KD>
+void forward_sweep(int n, const double* __restrict rows, double* __restrict b) {
+  for (int i = KD; i < n; ++i) {
+    const double* r = rows + static_cast<std::size_t>(i) * KD;
+    const double* z = b + i - KD;
+    double s = b[i];
+    for (int m = 0; m < KD; ++m) s -= r[m] * z[m];
+    b[i] = s;
+  }
+}
+
+// Backward sweep L^T x = D^{-1} z over the rows i < n - kd, farthest term first.
+template <int KD>
+void backward_sweep(int n, const double* __restrict cols, const double* __restrict dinv, double* __restrict b) {
+  for (int i = n - KD - 1; i >= 0; --i) {
+    const double* c = cols + static_cast<std::size_t>(i) * KD;
+    const double* x = b + i + 1;
+    double s = b[i] * dinv[i];
+    for (int k = KD - 1; k >= 0; --k) s -= c[k] * x[k];
+    b[i] = s;
+  }
+}
+
+template <int KD>
+void ldlt_sweeps(int n, const double* rows, const double* cols, const double* dinv, double* b) {
+  forward_sweep<KD>(n, rows, b);
+  // The last kd rows of the backward sweep have fewer terms (cols_ is 0 there, but x would be
+  // read past the end).
+  for (int i = n - 1; i >= std::max(0, n - KD); --i) {
+    double s = b[i] * dinv[i];
+    for (int k = KD; k >= 1; --k)
+      if (i + k < n) s -= cols[static_cast<std::size_t>(i) * KD + k - 1] * b[i + k];
+    b[i] = s;
+  }
+  backward_sweep<KD>(n, cols, dinv, b);
+}
+
+void ldlt_sweeps_any(int n, int kd, const double* rows, const double* cols, const double* dinv, double* b) {
+  for (int i = kd; i < n; ++i) {
+    double s = b[i];
+    for (int m = 0; m < kd; ++m) s -= rows[static_cast<std::size_t>(i) * kd + m] * b[i - kd + m];
+    b[i] = s;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i] * dinv[i];
+    for (int k = kd; k >= 1; --k)
+      if (i + k < n) s -= cols[static_cast<std::size_t>(i) * kd + k - 1] * b[i + k];
+    b[i] = s;
+  }
+}
+}  // namespace
+
+BandLdlt::BandLdlt(const SymmetricBandMatrix& A) : n_(A.size()), kd_(A.half_bandwidth()) {
+  std::vector<double> f = A.storage();
+  const int info = LAPACKE_dpbtrf(LAPACK_COL_MAJOR, 'L', n_, kd_, f.data(), kd_ + 1);
+  if (info != 0) throw_not_positive_definite(info);
+  const int kd = std::max(kd_, 1);  // a diagonal matrix keeps one (zero) off-diagonal: no special case
+  auto Lc = [&](int i, int j) { return f[static_cast<std::size_t>(j) * (kd_ + 1) + (i - j)]; };  // Cholesky factor
+  rows_.assign(static_cast<std::size_t>(n_) * kd, 0.0);
+  cols_.assign(static_cast<std::size_t>(n_) * kd, 0.0);
+  dinv_.resize(n_);
+  for (int j = 0; j < n_; ++j) {
+    const double d = Lc(j, j);
+    dinv_[j] = 1.0 / (d * d);
+    for (int k = 1; k <= kd_ && j + k < n_; ++k) {
+      const double l = Lc(j + k, j) / d;  // unit lower factor L(j + k, j)
+      cols_[static_cast<std::size_t>(j) * kd + k - 1] = l;
+      rows_[static_cast<std::size_t>(j + k) * kd + (kd - k)] = l;
+    }
+  }
+  kd_ = kd;
+}
+
+void BandLdlt::solve_in_place(double* b) const {
+  // The first kd rows of the forward sweep have fewer terms.
+  for (int i = 0; i < std::min(kd_, n_); ++i) {
+    double s = b[i];
+    for (int m = kd_ - i; m < kd_; ++m) s -= rows_[static_cast<std::size_t>(i) * kd_ + m] * b[i - kd_ + m];
+    b[i] = s;
+  }
+  const double *r = rows_.data(), *c = cols_.data(), *d = dinv_.data();
+  switch (kd_) {
+    case 1: return ldlt_sweeps<1>(n_, r, c, d, b);
+    case 2: return ldlt_sweeps<2>(n_, r, c, d, b);
+    case 3: return ldlt_sweeps<3>(n_, r, c, d, b);
+    case 4: return ldlt_sweeps<4>(n_, r, c, d, b);
+    case 5: return ldlt_sweeps<5>(n_, r, c, d, b);
+    case 6: return ldlt_sweeps<6>(n_, r, c, d, b);
+    case 7: return ldlt_sweeps<7>(n_, r, c, d, b);
+    case 8: return ldlt_sweeps<8>(n_, r, c, d, b);
+    default: return ldlt_sweeps_any(n_, kd_, r, c, d, b);
+  }
+}
+
 ComplexBandSolver::ComplexBandSolver(const SymmetricBandMatrix& K, const SymmetricBandMatrix& C,
                                      const SymmetricBandMatrix& M, double omega,
                                      const SymmetricBandMatrix* K_imaginary)

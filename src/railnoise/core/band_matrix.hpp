@@ -79,6 +79,27 @@ class BandCholesky {
   std::vector<double> factor_;
 };
 
+// The time loop's solve of a symmetric positive definite band matrix: A = L D L^T with L unit
+// lower triangular, from LAPACK's Cholesky factor (dpbtrf, L_c = L D^{1/2}). Each row of a sweep
+// is one dot product of kd entries stored contiguously (rows of L for the forward sweep, columns
+// for the backward one), summed farthest first, so the dependency from one row to the next is a
+// single multiply-add; 1/D is precomputed and applied inside the backward sweep. About 2.5 times
+// faster than two BLAS dtbsv calls or a sparse Cholesky solve for kd = 3..8.
+class BandLdlt {
+ public:
+  BandLdlt() = default;
+  // Throws NumericalError if the matrix is not positive definite.
+  explicit BandLdlt(const SymmetricBandMatrix& A);
+  void solve_in_place(double* b) const;  // b <- A^{-1} b
+  int size() const { return n_; }
+
+ private:
+  int n_ = 0, kd_ = 0;
+  std::vector<double> rows_;  // rows_[i kd + m] = L(i, i - kd + m), 0 before the first column
+  std::vector<double> cols_;  // cols_[i kd + k - 1] = L(i + k, i), 0 past the last row
+  std::vector<double> dinv_;  // 1 / D(i)
+};
+
 // General complex band matrix (kl = ku = kd) for harmonic analyses: (K + i w C - w^2 M) u = f.
 class ComplexBandSolver {
  public:

@@ -5,48 +5,72 @@
 
 namespace railnoise::dynamics {
 
+namespace {
+struct Coefficients {
+  double half_dt, a0, a1, a2;
+};
+
+// One pass: a_{n+1} = a0 (u_{n+1} - u_n) - a2 v_n - a_n, v_{n+1} = v_n + dt/2 (a_n + a_{n+1}),
+// and the next step's p = a0 u + a2 v + a, q = a1 u + v (restrict parameters: vectorised).
+void newmark_update(int n, Coefficients k, const double* __restrict un, double* __restrict u,
+                    double* __restrict v, double* __restrict a, double* __restrict p, double* __restrict q) {
+  for (int i = 0; i < n; ++i) {
+    const double a_next = k.a0 * (un[i] - u[i]) - k.a2 * v[i] - a[i];
+    const double v_next = v[i] + k.half_dt * (a[i] + a_next);
+    u[i] = un[i];
+    v[i] = v_next;
+    a[i] = a_next;
+    p[i] = k.a0 * un[i] + k.a2 * v_next + a_next;
+    q[i] = k.a1 * un[i] + v_next;
+  }
+}
+}  // namespace
+
 NewmarkIntegrator::NewmarkIntegrator(const SymmetricBandMatrix& K, const SymmetricBandMatrix& M,
                                      const SymmetricBandMatrix& C, Eigen::VectorXd constant_load,
                                      double dt)
     : dt_(dt), a0_(4.0 / (dt * dt)), a1_(2.0 / dt), a2_(4.0 / dt), M_(M), C_(C),
       f_(std::move(constant_load)) {
+  SymmetricBandMatrix Keff = K;
+  Keff.add_scaled(a0_, M);
+  Keff.add_scaled(a1_, C);
+  ldlt_ = BandLdlt(Keff);
   const int n = K.size();
-  const SpMat Keff = SpMat(K.to_sparse() + a0_ * M.to_sparse() + a1_ * C.to_sparse());
-  // Natural ordering keeps the band: the factor has no fill outside it.
-  chol_.compute(Keff);
-  if (chol_.info() != Eigen::Success)
-    throw NumericalError("the track system matrix is not positive definite; check that every part "
-                         "of the track is supported");
-  u_ = v_ = a_ = predicted_ = tmp_ = Eigen::VectorXd::Zero(n);
+  own_u_ = own_v_ = own_a_ = predicted_ = p_ = q_ = Eigen::VectorXd::Zero(n);
+}
+
+void NewmarkIntegrator::attach(Eigen::VectorXd& u, Eigen::VectorXd& v, Eigen::VectorXd& a) {
+  RAILNOISE_ASSERT(u.size() == f_.size() && v.size() == f_.size() && a.size() == f_.size(), "state size");
+  u_ = &u;
+  v_ = &v;
+  a_ = &a;
+  update_right_hand_side_vectors();
 }
 
 void NewmarkIntegrator::set_state(const Eigen::VectorXd& u, const Eigen::VectorXd& v,
                                   const Eigen::VectorXd& a) {
-  u_ = u;
-  v_ = v;
-  a_ = a;
+  *u_ = u;
+  *v_ = v;
+  *a_ = a;
+  update_right_hand_side_vectors();
 }
 
-const Eigen::VectorXd& NewmarkIntegrator::predict() {
-  tmp_.noalias() = a0_ * u_ + a2_ * v_ + a_;
-  M_.apply(tmp_, predicted_);
-  tmp_.noalias() = a1_ * u_ + v_;
-  C_.apply(tmp_, predicted_, 1.0, 1.0);
-  predicted_ += f_;
+void NewmarkIntegrator::update_right_hand_side_vectors() {
+  p_.noalias() = a0_ * *u_ + a2_ * *v_ + *a_;
+  q_.noalias() = a1_ * *u_ + *v_;
+}
+
+Eigen::VectorXd& NewmarkIntegrator::predict() {
+  predicted_ = f_;
+  M_.apply(p_, predicted_, 1.0, 1.0);
+  C_.apply(q_, predicted_, 1.0, 1.0);
   solve_in_place(predicted_);
   return predicted_;
 }
 
-void NewmarkIntegrator::solve_in_place(Eigen::VectorXd& x) const {
-  chol_.matrixL().solveInPlace(x);
-  chol_.matrixU().solveInPlace(x);
-}
-
 void NewmarkIntegrator::correct(const Eigen::VectorXd& u_next) {
-  tmp_.noalias() = a0_ * (u_next - u_) - a2_ * v_ - a_;  // a_{n+1}
-  v_.noalias() += 0.5 * dt_ * (a_ + tmp_);
-  a_ = tmp_;
-  u_ = u_next;
+  newmark_update(static_cast<int>(f_.size()), {0.5 * dt_, a0_, a1_, a2_}, u_next.data(), u_->data(), v_->data(),
+                 a_->data(), p_.data(), q_.data());
 }
 
 }  // namespace railnoise::dynamics

@@ -175,14 +175,12 @@ class NewmarkStepper {
         track_(T_.stiffness(), T_.mass(), T_.damping(), gravity_load, dt),
         Gv_((V_.K + a0_ * V_.M + a1_ * V_.C).inverse()), VM_(V_.M), VC_(V_.C) {
     const int nt = T_.dof_count(), nv = V_.dof_count(), nw = static_cast<int>(V_.wheel_dofs.size());
-    track_.set_state(x.u, x.v, x.a);
+    track_.attach(x.u, x.v, x.a);  // the integrator updates the state in place
     H_.assign(nw, Eigen::MatrixXd::Zero(nt, 4));
     H_element_.assign(nw, -1);
-    hN_.assign(nw, VectorXd::Zero(nt));
     A_.resize(nw, nw);
     dstar_.resize(nw);
     col_.resize(nt);
-    rhs_.resize(nt);
     rv_.resize(nv);
     z_old_.resize(nv);
     zr_.resize(nv);
@@ -199,7 +197,7 @@ class NewmarkStepper {
  private:
   // Response to everything but the contact forces of step n+1: u* (track) and z* (vehicle).
   void predict() {
-    rhs_ = track_.predict();
+    rhs_ = &track_.predict();
     zr_.noalias() = a0_ * x_.z + a2_ * x_.zv + x_.za;
     rv_.noalias() = VM_ * zr_;
     zr_.noalias() = a1_ * x_.z + x_.zv;
@@ -209,28 +207,41 @@ class NewmarkStepper {
     x_.z.noalias() = Gv_ * rv_;
   }
 
-  // Compliances at the new contact points: columns of Keff^{-1} for the 4 DOFs of the element
-  // under each wheel (refreshed when the wheel enters another element), and the free gaps.
+  // Columns of Keff^{-1} for the 4 DOFs of the element under wheel w, refreshed only when the
+  // wheel enters another element.
+  void refresh_columns(std::size_t w, const track::RailPoint& p) {
+    if (p.element == H_element_[w]) return;
+    for (int q = 0; q < 4; ++q) {
+      col_.setZero();
+      col_(p.dofs[q]) = 1.0;
+      track_.solve_in_place(col_);
+      H_[w].col(q) = col_;
+    }
+    H_element_[w] = p.element;
+  }
+
+  // N_i' Keff^{-1} N_j: the track's compliance between the contact points of wheels i and j,
+  // from the 4 rows of wheel j's columns at wheel i's DOFs (not the whole response vector).
+  double track_compliance(int i, int j) const {
+    const auto& pi = x_.pts[i];
+    const auto& pj = x_.pts[j];
+    double s = 0.0;
+    for (int q = 0; q < 4; ++q) s += pi.shape(q) * H_[j].row(pi.dofs[q]).dot(pj.shape);
+    return s;
+  }
+
+  // Compliances at the new contact points and the free gaps.
   void compliances(std::size_t n1) {
-    for (std::size_t w = 0; w < H_.size(); ++w) {
+    const int nw = static_cast<int>(H_.size());
+    for (int w = 0; w < nw; ++w) {
       auto& p = x_.pts[w];
       p = T_.rail_point(m_.trajectories[w].contact_x_m[n1]);
-      if (p.element != H_element_[w]) {
-        for (int q = 0; q < 4; ++q) {
-          col_.setZero();
-          col_(p.dofs[q]) = 1.0;
-          track_.solve_in_place(col_);
-          H_[w].col(q) = col_;
-        }
-        H_element_[w] = p.element;
-      }
-      hN_[w].noalias() = H_[w] * p.shape;
-      dstar_(w) = x_.z(V_.wheel_dofs[w]) - dot4(p, rhs_.data()) - m_.trajectories[w].drop_m[n1];
+      refresh_columns(w, p);
+      dstar_(w) = x_.z(V_.wheel_dofs[w]) - dot4(p, rhs_->data()) - m_.trajectories[w].drop_m[n1];
     }
-    const int nw = static_cast<int>(H_.size());
     for (int i = 0; i < nw; ++i)
       for (int j = 0; j < nw; ++j)
-        A_(i, j) = dot4(x_.pts[i], hN_[j].data()) + Gv_(V_.wheel_dofs[i], V_.wheel_dofs[j]) +
+        A_(i, j) = track_compliance(i, j) + Gv_(V_.wheel_dofs[i], V_.wheel_dofs[j]) +
                    (i == j ? x_.pts[i].local_compliance : 0.0);
   }
 
@@ -260,13 +271,11 @@ class NewmarkStepper {
   // Adds the response to the contact forces, then the Newmark updates of v and a.
   void correct() {
     for (std::size_t w = 0; w < H_.size(); ++w) {
-      rhs_.noalias() += x_.F(static_cast<int>(w)) * hN_[w];
-      x_.z.noalias() -= x_.F(static_cast<int>(w)) * Gv_.col(V_.wheel_dofs[w]);
+      const double F = x_.F(static_cast<int>(w));
+      if (F != 0.0) rhs_->noalias() += H_[w] * (F * x_.pts[w].shape);
+      x_.z.noalias() -= F * Gv_.col(V_.wheel_dofs[w]);
     }
-    track_.correct(rhs_);
-    x_.u = track_.u();
-    x_.v = track_.v();
-    x_.a = track_.a();
+    track_.correct(*rhs_);
     zr_.noalias() = a0_ * (x_.z - z_old_) - a2_ * x_.zv - x_.za;
     x_.zv.noalias() += 0.5 * dt_ * (x_.za + zr_);
     x_.za = zr_;
@@ -279,11 +288,11 @@ class NewmarkStepper {
   double dt_, a0_, a1_, a2_;
   NewmarkIntegrator track_;
   const Eigen::MatrixXd Gv_, VM_, VC_;
-  std::vector<Eigen::MatrixXd> H_;
+  std::vector<Eigen::MatrixXd> H_;  // per wheel: Keff^{-1} columns of its element's 4 DOFs
   std::vector<int> H_element_;
-  std::vector<VectorXd> hN_;
   Eigen::MatrixXd A_;
-  VectorXd dstar_, col_, rhs_, rv_, z_old_, zr_;
+  VectorXd* rhs_ = nullptr;  // the integrator's predicted displacement, then u_{n+1}
+  VectorXd dstar_, col_, rv_, z_old_, zr_;
 };
 
 // Central difference with half-step velocities and lumped (diagonal) mass; damping forces use the

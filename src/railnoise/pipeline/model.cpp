@@ -34,6 +34,56 @@ void build_contact(Model& m) {
   m.interaction.hertz_constant = *c.contact.hertz_constant;
 }
 
+// Lumped-mass accuracy: with at least this many rail elements per bending wavelength at
+// max_frequency the central difference scheme's peak contact force is within 1 % of the
+// mesh-converged one (convergence study in docs/performance.md: 2.5 elements per wavelength give
+// +0.8 % and +3.5 %, 3.75 give +0.3 %, 5 give 0.0 %, on the flats of bench/cases/reference_flat.toml
+// and cases/wheel_flat_150kmh.toml).
+constexpr double kLumpedElementsPerWavelength = 6.0;
+
+double accuracy_time_step(const Case& c) { return c.run.time_step_s.value_or(1.0 / (20.0 * c.run.max_frequency_Hz)); }
+
+// Stable limit of the central difference scheme on the lumped-mass track, with the contact
+// stiffness at 10 times the static load.
+double stable_time_step(const Model& m) {
+  const double k_contact = contact::hertz_patch(m.hertz, 10.0 * m.static_wheel_load_N()).linear_stiffness_N_per_m;
+  return 2.0 / dynamics::highest_natural_frequency(*m.track, k_contact);
+}
+
+struct SchemeChoice {
+  bool explicit_scheme = false;
+  std::string reason;
+};
+
+// run.scheme = "auto": central difference where it is accurate (lumped mass on a fine enough
+// mesh, a given time step stable) and estimated faster than Newmark; Newmark otherwise. The track
+// has been built with the lumped mass (unless track.mass_matrix = "consistent").
+SchemeChoice choose_scheme(Model& m, const TrackBuild& tb) {
+  const Case& c = m.resolved;
+  if (c.track.mass_matrix == "consistent")
+    return {false, "newmark: track.mass_matrix = \"consistent\" (central difference needs the lumped mass)"};
+  const double fmax = c.run.max_frequency_Hz;
+  const double per_wavelength = tb.wavelength_m / m.track->max_element_length();
+  if (per_wavelength < kLumpedElementsPerWavelength)
+    return {false, fmt::format("newmark: the mesh has {:.1f} elements per bending wavelength at max_frequency {:.0f} Hz; "
+                               "central difference's lumped mass needs at least {:g} to keep the peak force within 1 %",
+                               per_wavelength, fmax, kLumpedElementsPerWavelength)};
+  m.stable_time_step_s = stable_time_step(m);
+  if (c.run.time_step_s && *c.run.time_step_s > m.stable_time_step_s)
+    return {false, fmt::format("newmark: run.time_step = {:.4g} s is above the stable limit {:.4g} s of central difference",
+                               *c.run.time_step_s, m.stable_time_step_s)};
+  const double dt_nm = accuracy_time_step(c);
+  const double dt_cd = c.run.time_step_s ? dt_nm : std::min(dt_nm, 0.9 * m.stable_time_step_s);
+  const double speedup = (seconds_per_dof_step(false) / dt_nm) / (seconds_per_dof_step(true) / dt_cd);
+  if (speedup < 1.0)
+    return {false, fmt::format("newmark: central difference would need time steps of {:.3g} s (stable limit) and is "
+                               "estimated {:.1f} times slower", dt_cd, 1.0 / speedup)};
+  return {true, fmt::format("central_difference: {:.1f} elements per bending wavelength at max_frequency {:.0f} Hz "
+                            "(at least {:g} keep its lumped mass within 1 %), stable limit {:.3g} s, estimated {:.1f} "
+                            "times faster than newmark",
+                            per_wavelength, fmax, kLumpedElementsPerWavelength, m.stable_time_step_s, speedup)};
+}
+
 // Time step: 20 steps per period at max_frequency, and for central difference at most 0.9 times
 // the stable limit (the contact stiffness at 10 times the static load included).
 double choose_time_step(Model& m, bool explicit_scheme) {
@@ -43,8 +93,7 @@ double choose_time_step(Model& m, bool explicit_scheme) {
   double dt = c.run.time_step_s.value_or(dt_accuracy);
   if (explicit_scheme) {
     const auto& T = *m.track;
-    const double k_contact = contact::hertz_patch(m.hertz, 10.0 * m.static_wheel_load_N()).linear_stiffness_N_per_m;
-    m.stable_time_step_s = 2.0 / dynamics::highest_natural_frequency(T, k_contact);
+    if (m.stable_time_step_s == 0) m.stable_time_step_s = stable_time_step(m);
     if (c.run.time_step_s && *c.run.time_step_s > m.stable_time_step_s)
       throw InputError(at_key(c, "run.time_step",
                               fmt::format("is above the stable limit {:.4g} s of the central difference scheme "
@@ -53,6 +102,8 @@ double choose_time_step(Model& m, bool explicit_scheme) {
                                           "scheme = \"newmark\"",
                                           m.stable_time_step_s, T.min_element_length(), m.stable_time_step_s)));
     if (!c.run.time_step_s) dt = std::min(dt_accuracy, 0.9 * m.stable_time_step_s);
+  } else {
+    m.stable_time_step_s = 0;  // not a limit of newmark (auto may have computed it)
   }
   if (dt > 1.0 / (10.0 * fmax))
     m.warnings.push_back(fmt::format("time step {:.3g} s gives {:.1f} steps per period at max_frequency "
@@ -162,8 +213,11 @@ Model build_located(const Case& input, const std::function<void(double)>& geomet
   Model m;
   m.resolved = input;
   Case& c = m.resolved;
-  const bool explicit_scheme = c.run.scheme == "central_difference";
-  if (c.track.mass_matrix == "auto") c.track.mass_matrix = explicit_scheme ? "lumped" : "consistent";
+  // scheme = "auto" (time domain) builds the lumped-mass track first and decides once it is meshed.
+  const bool choose = c.run.scheme == "auto" && !m.frequency_domain();
+  bool explicit_scheme = c.run.scheme == "central_difference";
+  if (c.track.mass_matrix == "auto")
+    c.track.mass_matrix = explicit_scheme || choose ? "lumped" : "consistent";
   if (explicit_scheme && c.track.mass_matrix != "lumped")
     throw InputError(at_key(c, "track.mass_matrix", "central_difference needs the lumped mass matrix"));
 
@@ -181,6 +235,16 @@ Model build_located(const Case& input, const std::function<void(double)>& geomet
   m.bending_wavelength_at_max_frequency_m = tb.wavelength_m;
   m.track = std::make_unique<track::FeTrack>(tb.layout);
   build_contact(m);
+  if (choose) {
+    const SchemeChoice choice = choose_scheme(m, tb);
+    explicit_scheme = choice.explicit_scheme;
+    m.scheme_choice = choice.reason;
+    c.run.scheme = explicit_scheme ? "central_difference" : "newmark";
+    if (!explicit_scheme && c.track.mass_matrix == "lumped" && input.track.mass_matrix == "auto") {
+      c.track.mass_matrix = "consistent";  // newmark's default: the track again with the consistent mass
+      m.track = std::make_unique<track::FeTrack>(build_track_layout(c, x_lo, x_hi, false).layout);
+    }
+  }
 
   add_rail_geometry(m, x_lo, x_hi);
   if (m.frequency_domain() && (!c.vehicle.flats.empty() || c.track.joint.enabled))
@@ -214,6 +278,7 @@ Model& Model::operator=(Model&& o) noexcept {
   interaction = std::move(o.interaction);
   settings = o.settings;
   stable_time_step_s = o.stable_time_step_s;
+  scheme_choice = std::move(o.scheme_choice);
   bending_wavelength_at_max_frequency_m = o.bending_wavelength_at_max_frequency_m;
   warnings = std::move(o.warnings);
   estimate = std::move(o.estimate);

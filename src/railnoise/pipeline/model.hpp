@@ -40,6 +40,7 @@ struct Model {
   dynamics::InteractionModel interaction;
   dynamics::SolverSettings settings;
   double stable_time_step_s = 0;  // central difference only (0 for newmark)
+  std::string scheme_choice;      // run.scheme = "auto": the scheme it chose and why ("" otherwise)
   double bending_wavelength_at_max_frequency_m = 0;
   std::vector<std::string> warnings;
   ResourceEstimate estimate;  // memory and time the solve and the sound stage will take

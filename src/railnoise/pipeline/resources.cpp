@@ -28,9 +28,10 @@ namespace {
 
 constexpr double kMiB = 1024.0 * 1024.0;
 constexpr double kProcessBaseBytes = 40 * kMiB;  // libraries, BEM tables, band sets
-// Seconds per DOF and time step (measured: bundled cases, 4.6k DOFs, 2 cores of a 2020s x86).
-constexpr double kNewmarkSecondsPerDofStep = 27e-9;
-constexpr double kCentralDifferenceSecondsPerDofStep = 5.5e-9;
+// Seconds per DOF and time step (measured: bundled cases, 4.6k DOFs, 2 cores of a 2020s x86; the
+// band L D L^T solve of issue 14 halved Newmark's).
+constexpr double kNewmarkSecondsPerDofStep = 12e-9;
+constexpr double kCentralDifferenceSecondsPerDofStep = 4e-9;
 // Sound stage and writing, per recorded value (FFT in bands, pass-by, CSV text): measured 72 ns at
 // 144 k recorded instants rising to 320 ns at 829 k (memory traffic of the long histories).
 double post_seconds_per_value(double rows) { return 40e-9 + 3e-16 * rows; }
@@ -107,6 +108,10 @@ std::string ResourceEstimate::summary() const {
   return fmt::format("{} of memory, {}", format_bytes(memory_bytes), t);
 }
 
+double seconds_per_dof_step(bool explicit_scheme) {
+  return explicit_scheme ? kCentralDifferenceSecondsPerDofStep : kNewmarkSecondsPerDofStep;
+}
+
 ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSize& n) {
   ResourceEstimate e;
   e.stage = "time-domain run";
@@ -125,7 +130,7 @@ ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSiz
   const double geometry_table = excitation::RailHeightTable::kMaxBytes;
   const BemCost bem = n.sound ? bem_cost(c) : BemCost{};
   e.memory_bytes = kProcessBaseBytes + (n.second_run ? 2 : 1) * run + geometry_table + bem.bytes;
-  const double per_step = n.explicit_scheme ? kCentralDifferenceSecondsPerDofStep : kNewmarkSecondsPerDofStep;
+  const double per_step = seconds_per_dof_step(n.explicit_scheme);
   e.seconds = (n.second_run ? 2 : 1) * (n.steps * n.dofs * per_step + post_seconds_per_value(rows) * rows * channels) +
               bem.seconds;
 

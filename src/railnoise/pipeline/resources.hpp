@@ -35,6 +35,9 @@ struct TimeDomainSize {
   bool sound = false;       // sound.enabled: the rail's 2D BEM up to run.max_frequency
 };
 ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSize& n);
+// Measured time of the coupled time loop per DOF and step (bench/README.md): the cost model of
+// the estimate and of run.scheme = "auto".
+double seconds_per_dof_step(bool explicit_scheme);
 
 struct FrequencyDomainSize {
   int dofs = 0;

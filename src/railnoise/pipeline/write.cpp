@@ -50,12 +50,19 @@ json track_json(const Model& m) {
           {"sleepers", T.layout().supports.size()}};
 }
 
+// The automatic choices of the run, as comments of case.resolved.toml.
+std::vector<std::string> resolved_notes(const Model& m) {
+  if (m.scheme_choice.empty()) return {};
+  return {"run.scheme = \"auto\" chose " + m.scheme_choice};
+}
+
 json time_summary(const Model& m, const dynamics::InteractionResult& r, const output::BandTable& spectra) {
   json j;
   j["railnoise_version"] = RAILNOISE_VERSION;
   j["case"] = m.resolved.name;
   j["wheels"] = wheels_json(r);
   j["run"] = {{"scheme", m.resolved.run.scheme},
+              {"scheme_choice", m.scheme_choice.empty() ? json(nullptr) : json(m.scheme_choice)},
               {"dt_s", r.dt_s},
               {"steps", r.steps},
               {"simulated_time_s", r.dt_s * static_cast<double>(r.steps)},
@@ -167,7 +174,7 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
   // future's destructor waits for the other thread before the folder's removes the staging folder.
   std::future<std::vector<std::string>> history;
   if (s.time) history = std::async(std::launch::async, [&m, &s, dir] { return write_time_history(m, *s.time, dir); });
-  output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved));
+  output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved, resolved_notes(m)));
   std::optional<output::BandTable> spectra;  // spectra.csv and summary.json's "spectra": one table
   std::vector<std::string> others;
   if (s.time) {
