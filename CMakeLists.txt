@@ -11,7 +11,9 @@ endif()
 
 option(RAILNOISE_BUILD_TESTS "Build the test suite" ON)
 option(RAILNOISE_BUILD_BENCH "Build the benchmarks" ON)
-option(RAILNOISE_NATIVE "Optimise for the build machine's CPU" ON)
+# Portable by default (a binary built here runs on any x86-64; the time loop's kernels dispatch to
+# AVX2/FMA at run time, src/railnoise/core/dispatch.hpp). ON: -march=native for the last per cent.
+option(RAILNOISE_NATIVE "Optimise for the build machine's CPU (the binary may not run elsewhere)" OFF)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything (make sanitize, .ci/run): any
 # finding stops the program (-fno-sanitize-recover). The Python module is not built with them.
 option(RAILNOISE_SANITIZE "Build with ASan and UBSan" OFF)
@@ -54,6 +56,7 @@ target_compile_definitions(railnoise_lib PUBLIC RAILNOISE_SOURCE_DIR="${PROJECT_
 target_compile_options(railnoise_lib PUBLIC -Wall -Wextra -Wno-unused-parameter)
 if(RAILNOISE_NATIVE)
   target_compile_options(railnoise_lib PUBLIC -march=native)
+  target_compile_definitions(railnoise_lib PUBLIC RAILNOISE_NATIVE_BUILD)
 endif()
 if(RAILNOISE_SANITIZE)
   set(RAILNOISE_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

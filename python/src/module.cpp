@@ -157,6 +157,9 @@ void bind_model(py::module_& m) {
       .def_property_readonly("dofs", [](const pipeline::Model& x) { return x.track->dof_count(); })
       .def_property_readonly("rail_elements", [](const pipeline::Model& x) { return x.track->element_count(); })
       .def_property_readonly("dt_s", [](const pipeline::Model& x) { return x.settings.dt_s; })
+      .def_property_readonly("scheme", [](const pipeline::Model& x) { return x.resolved.run.scheme; })
+      .def_property_readonly("scheme_choice", [](const pipeline::Model& x) { return x.scheme_choice; },
+                             "run.scheme = \"auto\": the scheme it chose and why (\"\" otherwise)")
       .def_property_readonly("steps", [](const pipeline::Model& x) { return x.settings.steps; })
       .def_property_readonly("wheels", [](const pipeline::Model& x) { return x.vehicle.wheel_names; })
       .def_property(

@@ -79,30 +79,52 @@ bem2d::Polygon rail_polygon(const std::string& rail_section, const SoundOptions&
 
 namespace {
 
+PropagationSettings sound_propagation_settings(const SoundOptions& so) {
+  const Atmosphere atm{so.air_temperature_C, so.relative_humidity_percent, 101.325};
+  Ground ground = so.ground == "porous" ? Ground::porous(so.flow_resistivity_Pa_s_per_m2, so.ground_height_m)
+                                        : Ground::rigid(so.ground_height_m);
+  return propagation_settings(atm, ground, so.ground != "none", true);
+}
+
+// What the rail's 2D BEM is solved for: the section, the bands, the fluid and the ground.
+struct RailBem {
+  std::string section;
+  bem2d::Polygon polygon;
+  std::vector<int> bands;
+  bem2d::BandOptions options;
+};
+
+RailBem rail_bem(const SourceGeometry& g, const SoundOptions& so, const signal::BandSet& bands,
+                 const PropagationSettings& settings, std::vector<std::string>& warnings) {
+  RailBem b;
+  b.polygon = rail_polygon(g.rail_section, so, b.section, warnings);
+  for (const auto& band : bands.bands) b.bands.push_back(band.index);
+  b.options.cache_dir = so.bem_cache_dir;
+  b.options.solver.fluid = bem2d::Fluid{settings.air.density, settings.air.sound_speed};
+  if (so.rail_ground_distance_m) b.options.solver.ground = bem2d::ground_below(b.polygon, *so.rail_ground_distance_m);
+  return b;
+}
+
+std::vector<bem2d::BandEfficiency> rail_efficiencies(const RailBem& b) {
+  return bem2d::band_radiation_efficiency(b.polygon, {bem2d::Motion::vertical, bem2d::Motion::lateral}, b.bands,
+                                          b.options);
+}
+
 // Radiation efficiencies per band: 2D BEM rail, baffled pistons (sleepers or slab strips), wheel.
 Radiators radiators(const VibrationField& vf, const SourceGeometry& g, const SoundOptions& so, SoundResult& out,
                     const std::function<void(double)>& bem_progress) {
   Radiators r;
-  const Atmosphere atm{so.air_temperature_C, so.relative_humidity_percent, 101.325};
-  Ground ground = so.ground == "porous" ? Ground::porous(so.flow_resistivity_Pa_s_per_m2, so.ground_height_m)
-                                        : Ground::rigid(so.ground_height_m);
-  r.settings = propagation_settings(atm, ground, so.ground != "none", true);
+  r.settings = sound_propagation_settings(so);
   r.free_settings = r.settings;
   r.free_settings.ground_reflection = false;
   r.rho_c = r.settings.air.impedance();
 
-  std::string section;
-  const bem2d::Polygon polygon = rail_polygon(g.rail_section, so, section, out.warnings);
+  RailBem bem = rail_bem(g, so, vf.bands, r.settings, out.warnings);
+  const std::string& section = bem.section;
+  const bem2d::Polygon& polygon = bem.polygon;
   r.perimeter = bem2d::polygon_perimeter(polygon);
-  std::vector<int> band_index;
-  for (const auto& b : vf.bands.bands) band_index.push_back(b.index);
-  bem2d::BandOptions bo;
-  bo.cache_dir = so.bem_cache_dir;
-  bo.progress = bem_progress;
-  bo.solver.fluid = bem2d::Fluid{r.settings.air.density, r.settings.air.sound_speed};
-  if (so.rail_ground_distance_m) bo.solver.ground = bem2d::ground_below(polygon, *so.rail_ground_distance_m);
-  const auto eff = bem2d::band_radiation_efficiency(polygon, {bem2d::Motion::vertical, bem2d::Motion::lateral},
-                                                    band_index, bo);
+  bem.options.progress = bem_progress;
+  const auto eff = rail_efficiencies(bem);
   out.sigma_rail = eff[0].sigma_unit_amplitude;  // W' = rho c sigma P <v^2> for rigid vertical motion
   out.sigma_rail_lateral = eff[1].sigma_unit_amplitude;
   out.rail_sigma_source = fmt::format(
@@ -373,6 +395,15 @@ SoundResult compute_sound(const VibrationField& vf, const SourceGeometry& g, con
     if (so.passby_model) out.receivers.push_back(seed001_receiver(vf, g, so, r, out, rec));
   }
   return out;
+}
+
+void precompute_rail_radiation(const SourceGeometry& geometry, const SoundOptions& options,
+                               const signal::BandSet& bands, int threads) {
+  if (bands.size() == 0) return;
+  std::vector<std::string> warnings;  // compute_sound gives them
+  RailBem bem = rail_bem(geometry, options, bands, sound_propagation_settings(options), warnings);
+  bem.options.solver.threads = threads;  // not in the cache key: the same entry
+  rail_efficiencies(bem);
 }
 
 }  // namespace railnoise::acoustics

@@ -70,6 +70,13 @@ SoundResult compute_sound(const VibrationField& vf, const SourceGeometry& geomet
                           const field::VelocityHistories* histories = nullptr,
                           const std::function<void(double)>& bem_progress = {});
 
+// Solves the rail's 2D BEM for these bands into the in-memory cache (and the disk cache of
+// sound.bem_cache_dir), so that compute_sound with a field of the same bands finds it there: the
+// pipeline runs it on the second core while the time loop runs on the first. threads: of the BEM
+// assembly. Throws like compute_sound would (callers may ignore it: compute_sound repeats it).
+void precompute_rail_radiation(const SourceGeometry& geometry, const SoundOptions& options,
+                               const signal::BandSet& bands, int threads = 1);
+
 // The section the rail's 2D BEM uses: sound.rail_section_y/z if given, else the rail's own
 // (54E1, 60E1) or, for another rail, 54E1 with a warning. *section names the one used.
 bem2d::Polygon rail_polygon(const std::string& rail_section, const SoundOptions& options, std::string& section,

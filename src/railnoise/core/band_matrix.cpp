@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "railnoise/core/dispatch.hpp"
 #include "railnoise/core/error.hpp"
 
 namespace railnoise {
@@ -117,8 +118,8 @@ DiagonalBandOperator::DiagonalBandOperator(const SymmetricBandMatrix& A)
   }
 }
 
-void DiagonalBandOperator::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y, double alpha,
-                                 double beta) const {
+RAILNOISE_KERNEL void DiagonalBandOperator::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y, double alpha,
+                                                  double beta) const {
   if (beta == 0.0) y.setZero();
   else if (beta != 1.0) y *= beta;
   double* __restrict yy = y.data();
@@ -160,7 +161,7 @@ namespace {
 
 // Forward sweep L z = b over the rows i >= kd (the first kd rows have fewer terms).
 template <int KD>
-void forward_sweep(int n, const double* __restrict rows, double* __restrict b) {
+RAILNOISE_KERNEL_HELPER void forward_sweep(int n, const double* __restrict rows, double* __restrict b) {
   for (int i = KD; i < n; ++i) {
     const double* r = rows + static_cast<std::size_t>(i) * KD;
     const double* z = b + i - KD;
@@ -172,7 +173,7 @@ void forward_sweep(int n, const double* __restrict rows, double* __restrict b) {
 
 // Backward sweep L^T x = D^{-1} z over the rows i < n - kd, farthest term first.
 template <int KD>
-void backward_sweep(int n, const double* __restrict cols, const double* __restrict dinv, double* __restrict b) {
+RAILNOISE_KERNEL_HELPER void backward_sweep(int n, const double* __restrict cols, const double* __restrict dinv, double* __restrict b) {
   for (int i = n - KD - 1; i >= 0; --i) {
     const double* c = cols + static_cast<std::size_t>(i) * KD;
     const double* x = b + i + 1;
@@ -183,7 +184,7 @@ void backward_sweep(int n, const double* __restrict cols, const double* __restri
 }
 
 template <int KD>
-void ldlt_sweeps(int n, const double* rows, const double* cols, const double* dinv, double* b) {
+RAILNOISE_KERNEL_HELPER void ldlt_sweeps(int n, const double* rows, const double* cols, const double* dinv, double* b) {
   forward_sweep<KD>(n, rows, b);
   // The last kd rows of the backward sweep have fewer terms (cols_ is 0 there, but x would be
   // read past the end).
@@ -196,7 +197,7 @@ void ldlt_sweeps(int n, const double* rows, const double* cols, const double* di
   backward_sweep<KD>(n, cols, dinv, b);
 }
 
-void ldlt_sweeps_any(int n, int kd, const double* rows, const double* cols, const double* dinv, double* b) {
+RAILNOISE_KERNEL_HELPER void ldlt_sweeps_any(int n, int kd, const double* rows, const double* cols, const double* dinv, double* b) {
   for (int i = kd; i < n; ++i) {
     double s = b[i];
     for (int m = 0; m < kd; ++m) s -= rows[static_cast<std::size_t>(i) * kd + m] * b[i - kd + m];
@@ -232,7 +233,7 @@ BandLdlt::BandLdlt(const SymmetricBandMatrix& A) : n_(A.size()), kd_(A.half_band
   kd_ = kd;
 }
 
-void BandLdlt::solve_in_place(double* b) const {
+RAILNOISE_KERNEL void BandLdlt::solve_in_place(double* b) const {
   // The first kd rows of the forward sweep have fewer terms.
   for (int i = 0; i < std::min(kd_, n_); ++i) {
     double s = b[i];

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "railnoise/dynamics/newmark.hpp"
 
+#include <algorithm>
+
+#include "railnoise/core/dispatch.hpp"
 #include "railnoise/core/error.hpp"
 
 namespace railnoise::dynamics {
@@ -12,7 +15,7 @@ struct Coefficients {
 
 // One pass: a_{n+1} = a0 (u_{n+1} - u_n) - a2 v_n - a_n, v_{n+1} = v_n + dt/2 (a_n + a_{n+1}),
 // and the next step's p = a0 u + a2 v + a, q = a1 u + v (restrict parameters: vectorised).
-void newmark_update(int n, Coefficients k, const double* __restrict un, double* __restrict u,
+RAILNOISE_KERNEL void newmark_update(int n, Coefficients k, const double* __restrict un, double* __restrict u,
                     double* __restrict v, double* __restrict a, double* __restrict p, double* __restrict q) {
   for (int i = 0; i < n; ++i) {
     const double a_next = k.a0 * (un[i] - u[i]) - k.a2 * v[i] - a[i];
@@ -61,7 +64,7 @@ void NewmarkIntegrator::update_right_hand_side_vectors() {
 }
 
 Eigen::VectorXd& NewmarkIntegrator::predict() {
-  predicted_ = f_;
+  std::copy(f_.data(), f_.data() + f_.size(), predicted_.data());
   M_.apply(p_, predicted_, 1.0, 1.0);
   C_.apply(q_, predicted_, 1.0, 1.0);
   solve_in_place(predicted_);

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "railnoise/core/band_matrix.hpp"
+#include "railnoise/core/dispatch.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/dynamics/interaction.hpp"
 #include "railnoise/dynamics/newmark.hpp"
@@ -166,6 +167,12 @@ class Recorder {
   std::vector<track::RailPoint> probe_points_, field_points_;
 };
 
+// y += H c for the n x 4 column-major H of a wheel's compliance columns (dispatched).
+RAILNOISE_KERNEL void add_4_columns(int n, const double* __restrict H, const Eigen::Vector4d& c, double* __restrict y) {
+  const double c0 = c(0), c1 = c(1), c2 = c(2), c3 = c(3);
+  for (int i = 0; i < n; ++i) y[i] += c0 * H[i] + c1 * H[n + i] + c2 * H[2 * n + i] + c3 * H[3 * n + i];
+}
+
 // Average acceleration Newmark (beta = 1/4, gamma = 1/2): unconditionally stable, no numerical
 // damping; the contact forces of step n+1 are solved with the compliances of step n+1.
 class NewmarkStepper {
@@ -272,7 +279,7 @@ class NewmarkStepper {
   void correct() {
     for (std::size_t w = 0; w < H_.size(); ++w) {
       const double F = x_.F(static_cast<int>(w));
-      if (F != 0.0) rhs_->noalias() += H_[w] * (F * x_.pts[w].shape);
+      if (F != 0.0) add_4_columns(static_cast<int>(rhs_->size()), H_[w].data(), F * x_.pts[w].shape, rhs_->data());
       x_.z.noalias() -= F * Gv_.col(V_.wheel_dofs[w]);
     }
     track_.correct(*rhs_);
@@ -294,6 +301,18 @@ class NewmarkStepper {
   VectorXd* rhs_ = nullptr;  // the integrator's predicted displacement, then u_{n+1}
   VectorXd dstar_, col_, rv_, z_old_, zr_;
 };
+
+// The central difference scheme's vector passes (dispatched: core/dispatch.hpp).
+RAILNOISE_KERNEL void central_difference_update(int n, double dt, const double* __restrict a, double* __restrict vh,
+                                                double* __restrict u) {
+  for (int i = 0; i < n; ++i) {
+    vh[i] += dt * a[i];
+    u[i] += dt * vh[i];
+  }
+}
+RAILNOISE_KERNEL void scale(int n, const double* __restrict s, const double* __restrict x, double* __restrict y) {
+  for (int i = 0; i < n; ++i) y[i] = s[i] * x[i];
+}
 
 // Central difference with half-step velocities and lumped (diagonal) mass; damping forces use the
 // velocity half a step behind (explicit). The contact is evaluated at the new displacements.
@@ -327,14 +346,7 @@ class CentralDifferenceStepper {
  private:
   // v_{n+1/2} = v_{n-1/2} + dt a_n, u_{n+1} = u_n + dt v_{n+1/2}, in one pass; the same for the vehicle.
   void predict() {
-    double* __restrict pv = vh_.data();
-    double* __restrict pu = x_.u.data();
-    const double* __restrict pa = x_.a.data();
-    const int nt = static_cast<int>(vh_.size());
-    for (int i = 0; i < nt; ++i) {
-      pv[i] += dt_ * pa[i];
-      pu[i] += dt_ * pv[i];
-    }
+    central_difference_update(static_cast<int>(vh_.size()), dt_, x_.a.data(), vh_.data(), x_.u.data());
     zvh_ += dt_ * x_.za;
     x_.z += dt_ * zvh_;
   }
@@ -362,7 +374,7 @@ class CentralDifferenceStepper {
       for (int q = 0; q < 4; ++q) force_(p.dofs[q]) += p.shape(q) * F(w);
       fv_(V_.wheel_dofs[w]) -= F(w);
     }
-    x_.a = minv_.cwiseProduct(force_);
+    scale(static_cast<int>(force_.size()), minv_.data(), force_.data(), x_.a.data());
     x_.za = mvinv_.cwiseProduct(fv_);
   }
 

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <exception>
+#include <future>
 
 #include "railnoise/output/spectra.hpp"
 
@@ -59,12 +61,34 @@ field::VibrationField vibration_field(const Model& m, const Solution& s) {
   return vibration_field(m, *s.time);
 }
 
+namespace {
+// The third-octave bands of a time-domain run's vibration field: 2 / duration to max_frequency.
+signal::BandSet time_field_bands(const Model& m, std::size_t samples, double sampling_rate_Hz) {
+  const double duration = static_cast<double>(samples) / sampling_rate_Hz;
+  return output::valid_bands(signal::BandKind::third_octave, 2.0 / duration, m.resolved.run.max_frequency_Hz,
+                             sampling_rate_Hz, false);
+}
+
+// The rail's 2D BEM depends on the case, not on the solution: solved on another thread while the
+// time loop runs (into the BEM's cache, where the sound stage then finds it). Its errors are left
+// to the sound stage, which repeats the computation and reports them in context.
+std::future<void> start_rail_radiation(const Model& m) {
+  if (m.frequency_domain() || !m.resolved.sound.enabled) return {};
+  const auto& S = m.settings;
+  const std::size_t samples = S.steps / static_cast<std::size_t>(S.record_every) + 1;  // as the recorder
+  const signal::BandSet bands = time_field_bands(m, samples, 1.0 / (S.dt_s * S.record_every));
+  return std::async(std::launch::async, [geometry = source_geometry(m), options = m.resolved.sound, bands] {
+    try {
+      acoustics::precompute_rail_radiation(geometry, options, bands, 1);
+    } catch (const std::exception&) {
+    }
+  });
+}
+}  // namespace
+
 field::VibrationField vibration_field(const Model& m, const dynamics::InteractionResult& r) {
   const auto& h = r.field;
-  const double duration = static_cast<double>(h.samples()) / h.sampling_rate_Hz;
-  const auto bands = output::valid_bands(signal::BandKind::third_octave, 2.0 / duration,
-                                         m.resolved.run.max_frequency_Hz, h.sampling_rate_Hz, false);
-  return field::from_histories(h, bands);
+  return field::from_histories(h, time_field_bands(m, h.samples(), h.sampling_rate_Hz));
 }
 
 acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, const dynamics::InteractionResult* time,
@@ -103,7 +127,9 @@ RunResult run_built(Model model, const RunOptions& o, std::optional<CaseSpectra>
   RunResult r{std::move(model), {}, {}, {}, {}, {}, 0};
   r.warnings = r.model.warnings;
   if (o.built) o.built(r.model);
+  std::future<void> rail_radiation = start_rail_radiation(r.model);
   r.solution = solve(r.model, o.progress, spectra);
+  if (rail_radiation.valid()) rail_radiation.get();
   if (r.model.resolved.sound.enabled || r.model.frequency_domain()) {
     r.field = vibration_field(r.model, r.solution);
     r.sound = sound(r.model, r.solution, *r.field, o.bem_progress);
