@@ -2,7 +2,7 @@
 // The command line's outputs are unchanged for every bundled case: each run below goes through the
 // pipeline exactly as `railnoise run` / `railnoise frf` do, and every JSON file it writes is compared
 // with the reference figures in tests/pipeline/reference/ (written before the pipeline refactor,
-// see the README there): numbers within 1e-9 relative, everything else exactly, the same keys
+// see the README there): numbers within 1e-7 relative, everything else exactly, the same keys
 // (except wall_time_s and railnoise_version) and the same array lengths.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -29,7 +29,11 @@ using namespace railnoise;
 namespace {
 
 const fs::path kReferenceDir = fs::path(RAILNOISE_SOURCE_DIR) / "tests" / "pipeline" / "reference";
-constexpr double kRelativeTolerance = 1e-9;
+// The references are of the default (portable) build. Round-off of the nonlinear contact grows
+// over tens of thousands of steps: a -march=native build differs by about 1e-8 relative in most
+// figures and up to 2e-6 in the weakest bands (2.5-5 Hz of a 0.86 s record), so it may report
+// those. A change of the model or of a default moves figures by far more.
+constexpr double kRelativeTolerance = 1e-7;
 
 // Keys whose values legitimately change from run to run.
 bool ignored_key(const std::string& key) { return key == "wall_time_s" || key == "railnoise_version"; }
@@ -50,7 +54,7 @@ void compare_numbers(const json& ref, const json& got, const std::string& path, 
   }
   const double a = ref.get<double>(), b = got.get<double>();
   if (!(std::abs(a - b) <= kRelativeTolerance * std::max(std::abs(a), std::abs(b))))
-    report(out, path, "numbers differ by more than 1e-9 relative", ref, got);
+    report(out, path, "numbers differ by more than 1e-7 relative", ref, got);
 }
 
 void compare_objects(const json& ref, const json& got, const std::string& path, Differences& out) {

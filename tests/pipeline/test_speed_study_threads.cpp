@@ -225,3 +225,21 @@ TEST(SpeedStudyThreads, RunThreadsIsAWholeNumberFromOneOrAuto) {
   EXPECT_FALSE(short_study("auto").run.threads.has_value());
   EXPECT_EQ(short_study("3").run.threads.value_or(0), 3.0);
 }
+
+// railnoise check finds a fractional run.threads before anything runs; a single run warns that
+// it does not use run.threads.
+TEST(SpeedStudyThreads, CheckRefusesAFractionAndASingleRunWarnsThatItIgnoresThreads) {
+  const auto problems = pipeline::check(short_study("2.5"));
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems[0].key, "run.threads");
+  EXPECT_NE(problems[0].rule.find("whole number"), std::string::npos) << problems[0].rule;
+
+  const std::string file = std::string(RAILNOISE_SOURCE_DIR) + "/cases/wheel_flat_150kmh.toml";
+  std::vector<std::string> warnings;
+  EXPECT_TRUE(pipeline::check(config::read_case_file(file, {"run.threads=2", "run.travel_distance=0.05"}), &warnings)
+                  .empty());
+  const bool named = std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+    return w.find("run.threads is used by a speed study (run.speeds) only") != std::string::npos;
+  });
+  EXPECT_TRUE(named) << fmt::format("{}", fmt::join(warnings, "\n"));
+}

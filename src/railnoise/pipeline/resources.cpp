@@ -119,10 +119,9 @@ ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSiz
   const double field = static_cast<double>(n.field_rail_points + n.field_sleepers);
   const double rows = std::floor(n.steps / n.record_every) + 1;
   // The recorder: time, 10 histories per wheel, 3 per probe, one per field point; the field's
-  // copies of time and the wheel velocities; the CSV text of time_history.csv (16 B a value).
+  // copies of time and the wheel velocities; time_history.csv is written through a 1 MiB buffer.
   const double channels = 2 + 11 * W + 3 * P + field;
-  const double csv_values = 1 + 10 * W + 3 * P;
-  const double recorded = 8 * rows * channels + 16 * rows * csv_values;
+  const double recorded = 8 * rows * channels + kMiB;
   const double trajectories = 16 * W * (n.steps + 1);
   const double run = recorded + trajectories + track_bytes(n.dofs, n.half_bandwidth) + 48 * rows;
   // The rolling-circle search's table of rail heights while the trajectories are sampled (one

@@ -222,7 +222,8 @@ std::vector<std::string> unused_input_warnings(const Case& c) {
     // physics (the mesh only places the field points), roughness as spectra, not as profiles.
     for (const char* key : {"run.scheme", "run.time_step", "output.sample_every", "track.element_length",
                             "track.elements_per_wavelength", "track.mass_matrix", "track.roughness_csv",
-                            "vehicle.wheel_roughness_csv", "track.roughness_seed", "track.roughness_f_min"})
+                            "vehicle.wheel_roughness_csv", "track.roughness_seed", "track.roughness_f_min",
+                            "output.time_history_format"})
       if (given(key)) unused.push_back(key);
     if (!c.output.probes.empty()) unused.push_back("output.probes");
     if (!c.track.support_overrides.empty()) unused.push_back("track.support_overrides");
@@ -231,14 +232,24 @@ std::vector<std::string> unused_input_warnings(const Case& c) {
     return {fmt::format("run.domain = \"frequency\" ignores these settings of the time-domain engine: {}",
                         fmt::join(unused, ", "))};
   }
+  std::vector<std::string> w;
+  if (given("run.threads") && c.run.speeds_m_per_s.empty())
+    w.push_back("run.threads is used by a speed study (run.speeds) only: this run is a single one, on one thread");
   if (!c.vehicle.wheel_modes.empty())
-    return {"vehicle.wheel_modes is used by the frequency-domain model only: the time-domain wheel is a rigid mass, "
-            "so these modes are ignored in this run"};
-  return {};
+    w.push_back("vehicle.wheel_modes is used by the frequency-domain model only: the time-domain wheel is a rigid "
+                "mass, so these modes are ignored in this run");
+  return w;
+}
+
+// run.threads: a whole number (the reader checks the range); check finds it before the study starts.
+void check_threads(const Case& c, std::vector<Diagnostic>& p) {
+  if (c.run.threads && std::floor(*c.run.threads) != *c.run.threads)
+    p.push_back(at_key(c, "run.threads", "must be a whole number of threads (1 or more) or \"auto\""));
 }
 
 std::vector<Diagnostic> validate_case(const Case& c) {
   std::vector<Diagnostic> p;
+  check_threads(c, p);
   check_joint(c, p);
   check_vehicle(c, p);
   check_probes(c, p);
