@@ -53,7 +53,7 @@ def staged(case, sets, out):
     field = rn.vibration_field(model, solution) if model.domain == "frequency" or c["sound.enabled"] else None
     sound = rn.sound(model, solution, field) if field is not None else None
     t.append(time.perf_counter())
-    rn.RunResult(model, solution, field, sound).write(out)
+    rn.RunResult.from_stages(model, solution, field, sound).write(out)
     t.append(time.perf_counter())
     stages = [b - a for a, b in zip(t, t[1:])]
     return model, solution, stages
