@@ -207,8 +207,9 @@ int cmd_check(const std::string& case_arg, const std::vector<std::string>& sets)
         fmt::print("{}: ok ({}frequency domain, {} DOFs; {})\n", read.c.name, study, m.track->dof_count(),
                    estimate_line(m));
       else
-        fmt::print("{}: ok ({}{} steps of {:.3g} s, {} DOFs; {})\n", read.c.name, study, m.settings.steps,
-                   m.settings.dt_s, m.track->dof_count(), estimate_line(m));
+        fmt::print("{}: ok ({}{} steps of {:.3g} s ({}), {} DOFs; {})\n", read.c.name, study, m.settings.steps,
+                   m.settings.dt_s, m.resolved.run.scheme, m.track->dof_count(), estimate_line(m));
+      if (!m.scheme_choice.empty()) fmt::print("run.scheme = auto: {}\n", m.scheme_choice);
       return 0;
     } catch (const ResourceError& e) {
       if (!study.empty()) fmt::print(stderr, "railnoise: {}\n", study.substr(0, study.size() - 2));

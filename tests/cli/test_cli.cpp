@@ -1092,7 +1092,10 @@ TEST_F(Cli, AnIntegerBeyondTheRangeOfAnIntIsAnErrorNotAWrap) {
 TEST_F(Cli, ASpeedStudyIsSizedAtItsSlowestSpeed) {
   const auto c = run_cli({"check", "cases/urban_rolling_noise.toml"});
   EXPECT_EQ(c.rc, 0) << c.output;
-  EXPECT_TRUE(contains(c.output, "urban_rolling_noise: ok (speed study of 4 speeds, the slowest (120 km/h): 17491 steps"))
+  EXPECT_TRUE(contains(c.output, "urban_rolling_noise: ok (speed study of 4 speeds, the slowest (120 km/h): 17491 steps "
+                                 "of 5.15e-06 s (central_difference), 6884 DOFs"))
+      << c.output;
+  EXPECT_TRUE(contains(c.output, "run.scheme = auto: central_difference: 12.6 elements per bending wavelength"))
       << c.output;
   // At 3 km/h the study's slowest run has 360 k steps (about 1.1 GiB): above a 500 MB budget, named.
   const auto big = run_cli({"check", "cases/urban_rolling_noise.toml", "--set", "run.speeds=[\"3 km/h\", \"120 km/h\"]",
