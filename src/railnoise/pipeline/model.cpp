@@ -41,7 +41,8 @@ void build_contact(Model& m) {
 // and cases/wheel_flat_150kmh.toml).
 constexpr double kLumpedElementsPerWavelength = 6.0;
 
-double accuracy_time_step(const Case& c) { return c.run.time_step_s.value_or(1.0 / (20.0 * c.run.max_frequency_Hz)); }
+// 20 steps per period at max_frequency (Newmark's period error there 0.8 %).
+double accuracy_time_step(const Case& c) { return 1.0 / (20.0 * c.run.max_frequency_Hz); }
 
 // Stable limit of the central difference scheme on the lumped-mass track, with the contact
 // stiffness at 10 times the static load.
@@ -72,7 +73,7 @@ SchemeChoice choose_scheme(Model& m, const TrackBuild& tb) {
   if (c.run.time_step_s && *c.run.time_step_s > m.stable_time_step_s)
     return {false, fmt::format("newmark: run.time_step = {:.4g} s is above the stable limit {:.4g} s of central difference",
                                *c.run.time_step_s, m.stable_time_step_s)};
-  const double dt_nm = accuracy_time_step(c);
+  const double dt_nm = c.run.time_step_s.value_or(accuracy_time_step(c));
   const double dt_cd = c.run.time_step_s ? dt_nm : std::min(dt_nm, 0.9 * m.stable_time_step_s);
   const double speedup = (seconds_per_dof_step(false) / dt_nm) / (seconds_per_dof_step(true) / dt_cd);
   if (speedup < 1.0)
@@ -89,7 +90,7 @@ SchemeChoice choose_scheme(Model& m, const TrackBuild& tb) {
 double choose_time_step(Model& m, bool explicit_scheme) {
   Case& c = m.resolved;
   const double fmax = c.run.max_frequency_Hz;
-  const double dt_accuracy = 1.0 / (20.0 * fmax);
+  const double dt_accuracy = accuracy_time_step(c);
   double dt = c.run.time_step_s.value_or(dt_accuracy);
   if (explicit_scheme) {
     const auto& T = *m.track;
