@@ -32,6 +32,13 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 set(BLA_VENDOR OpenBLAS)
 find_package(LAPACK REQUIRED)
+find_package(ZLIB REQUIRED)                # CRC-32 of a sweep's files (resumable sweeps)
+find_package(Boost 1.74 REQUIRED)          # header-only Boost.Math: Student t quantiles
+# railnoise sweep under mpirun / srun (OpenMPI from Debian); only the executable links it.
+option(RAILNOISE_MPI "Build railnoise sweep with MPI (mpirun -np N railnoise sweep STUDY)" ON)
+if(RAILNOISE_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # One library with one folder per subsystem (see docs/architecture.md).
 # RAILNOISE_ONLY_MODULES="core;signal" builds just those folders and their tests (parallel work).
@@ -45,12 +52,13 @@ if(RAILNOISE_ONLY_MODULES)
 else()
   file(GLOB_RECURSE RAILNOISE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/railnoise/*.cpp)
 endif()
+list(FILTER RAILNOISE_SOURCES EXCLUDE REGEX "/sweep/mpi\\.cpp$")
 add_library(railnoise_lib STATIC ${RAILNOISE_SOURCES})
 # Position-independent: the library is linked into the Python extension as well.
 set_target_properties(railnoise_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(railnoise_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(railnoise_lib PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-                      PkgConfig::FFTW3 PkgConfig::TOMLPP lapacke ${LAPACK_LIBRARIES})
+                      PkgConfig::FFTW3 PkgConfig::TOMLPP lapacke ${LAPACK_LIBRARIES} ZLIB::ZLIB Boost::headers)
 target_compile_definitions(railnoise_lib PUBLIC RAILNOISE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            RAILNOISE_VERSION="${PROJECT_VERSION}" EIGEN_MPL2_ONLY)
 target_compile_options(railnoise_lib PUBLIC -Wall -Wextra -Wno-unused-parameter)
@@ -71,6 +79,11 @@ if(NOT RAILNOISE_ONLY_MODULES)
   configure_file(apps/railnoise/default_case.cpp.in ${CMAKE_BINARY_DIR}/generated/default_case.cpp @ONLY)
   add_executable(railnoise apps/railnoise/main.cpp ${CMAKE_BINARY_DIR}/generated/default_case.cpp)
   target_link_libraries(railnoise PRIVATE railnoise_lib CLI11::CLI11)
+  if(RAILNOISE_MPI)
+    target_sources(railnoise PRIVATE src/railnoise/sweep/mpi.cpp)
+    target_link_libraries(railnoise PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(railnoise PRIVATE RAILNOISE_HAVE_MPI)
+  endif()
 endif()
 
 if(RAILNOISE_BUILD_TESTS)

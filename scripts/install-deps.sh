@@ -17,6 +17,9 @@ PACKAGES=(
   python3-dev pybind11-dev python3-numpy  # Python bindings (build/python)
   python3-pytest python3-matplotlib       # their tests and examples
   clang libclang-rt-14-dev                # fuzzing (fuzz/, make fuzz)
+  zlib1g-dev             # CRC-32 of a sweep's files
+  libboost-dev           # Boost.Math (Student t quantiles of Monte-Carlo studies), header-only
+  libopenmpi-dev openmpi-bin              # mpirun -np N railnoise sweep STUDY
 )
 
 missing=()

@@ -25,6 +25,12 @@
 #include "railnoise/output/results.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
+#include "railnoise/sweep/dakota.hpp"
+#include "railnoise/sweep/runner.hpp"
+#include "railnoise/sweep/slurm.hpp"
+#ifdef RAILNOISE_HAVE_MPI
+#include "railnoise/sweep/mpi.hpp"
+#endif
 
 namespace railnoise::app {
 extern const char* const kDefaultCaseToml;
@@ -252,6 +258,117 @@ int cmd_analyze(const AnalyzeArgs& args) {
   return 0;
 }
 
+// ---- railnoise sweep, railnoise dakota -------------------------------------------------------
+
+struct SweepArgs {
+  std::string study, out, emit;
+  std::size_t jobs = 0;
+  std::size_t point = 0;  // 1-based; 0: every point
+  bool quiet = false;
+};
+
+std::function<void(const std::string&)> sweep_messages(bool quiet) {
+  if (quiet) return {};
+  return [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", escape_control_characters(m, true)); };
+}
+
+// Each distinct warning of the points once, with how many points gave it.
+void print_sweep_warnings(const sweep::SweepResult& r) {
+  std::vector<std::pair<std::string, std::size_t>> seen;
+  for (const auto& o : r.outcomes)
+    for (const auto& w : o.warnings) {
+      auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& x) { return x.first == w; });
+      if (it == seen.end()) seen.emplace_back(w, 1);
+      else ++it->second;
+    }
+  for (const auto& [w, n] : seen)
+    print_warnings({n == r.points.size() ? w : fmt::format("{} (at {} of the {} points)", w, n, r.points.size())});
+}
+
+int report_sweep(const sweep::SweepResult& r, const std::string& dir) {
+  std::size_t ran = 0, reused = 0;
+  for (const auto& o : r.outcomes) {
+    ran += o.status == sweep::PointOutcome::Status::ran;
+    reused += o.status == sweep::PointOutcome::Status::reused;
+  }
+  if (r.files.empty()) {  // --point: one point, no tables
+    print_warnings(r.outcomes.front().warnings);
+    if (r.failed()) fmt::print(stderr, "railnoise: {}\n", r.outcomes.front().error);
+    else fmt::print("{} done; results in {}/points/{}/\n", r.outcomes.front().id, dir, r.outcomes.front().id);
+    return r.failed() ? 3 : 0;
+  }
+  print_sweep_warnings(r);
+  fmt::print("sweep: {} point(s): {} ran, {} reused, {} failed; results in {}/ ({}, points/)\n", r.points.size(), ran,
+             reused, r.failed(), dir, fmt::join(r.files, ", "));
+  if (!r.failed()) return 0;
+  for (const auto& o : r.outcomes)
+    if (o.status == sweep::PointOutcome::Status::failed) fmt::print(stderr, "railnoise: {}\n", o.error);
+  fmt::print(stderr, "railnoise: {} point(s) failed; the tables hold the others. Run the same command again to "
+                     "retry them (complete points are reused).\n", r.failed());
+  return 3;
+}
+
+int emit_slurm(const sweep::Study& study, const std::string& dir) {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const std::string abs_dir = fs::absolute(dir).lexically_normal().string();
+  const auto scripts = sweep::slurm_scripts(study, sweep::make_points(study).size(), ec ? "railnoise" : exe.string(),
+                                            fs::absolute(study.file).lexically_normal().string(), abs_dir);
+  const auto files = sweep::write_slurm_scripts(scripts, abs_dir);
+  fmt::print("job-array scripts in {}/ ({}); submit with:\n  {}\n", abs_dir, fmt::join(files, ", "), scripts.submit);
+  return 0;
+}
+
+#ifdef RAILNOISE_HAVE_MPI
+int mpi_sweep(const sweep::Study& study, sweep::SweepOptions o, int& argc, char**& argv) {
+  const auto points = sweep::make_points(study);
+  sweep::mpi::Session session(argc, argv);
+  if (session.rank() != 0) {
+    sweep::mpi::worker(session, study, points, o.directory);
+    return 0;
+  }
+  if (o.message) o.message(fmt::format("sweep over {} MPI ranks (one point per rank at a time{})", session.size(),
+                                       o.jobs ? "; --jobs is not used under MPI" : ""));
+  o.scheduler = sweep::mpi::manager(session, o.message);
+  try {
+    return report_sweep(sweep::run_sweep(study, o), o.directory);
+  } catch (...) {
+    sweep::mpi::release_workers(session);
+    throw;
+  }
+}
+#endif
+
+int cmd_sweep(const SweepArgs& a, int& argc, char**& argv) {
+  const sweep::Study study = sweep::read_study_file(a.study, exe_case_folders());
+  const std::string dir = sweep::sweep_directory(study, a.out);
+  if (!a.emit.empty()) {
+    if (a.emit != "slurm-array")
+      throw InputError(Diagnostic{"", 0, 0, "--emit", a.emit, "the one script railnoise writes is slurm-array"});
+    return emit_slurm(study, dir);
+  }
+  sweep::SweepOptions o;
+  o.directory = dir;
+  o.jobs = a.jobs;
+  if (a.point) o.only_point = a.point - 1;
+  o.message = sweep_messages(a.quiet);
+#ifdef RAILNOISE_HAVE_MPI
+  if (sweep::mpi::launched() && !a.point) return mpi_sweep(study, o, argc, argv);
+#endif
+  return report_sweep(sweep::run_sweep(study, o), dir);
+}
+
+struct DakotaArgs {
+  std::string study, parameters, results;
+};
+
+int cmd_dakota(const DakotaArgs& a) {
+  const sweep::Study study = sweep::read_study_file(a.study, exe_case_folders());
+  const auto r = sweep::run_dakota_evaluation(study, a.parameters, a.results, sweep::sweep_directory(study));
+  fmt::print("railnoise dakota: evaluation {} ({}) -> {}\n", r.evaluation, r.point_description, a.results);
+  return 0;
+}
+
 int cmd_cases() {
   for (const auto& d : config::case_folders(exe_case_folders())) {
     if (!fs::is_directory(d)) continue;
@@ -312,6 +429,25 @@ int main(int argc, char** argv) {
   analyze->add_option("--calibration", an.options.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
   analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
 
+  SweepArgs sw;
+  auto* sweep_cmd = app.add_subcommand("sweep", "parameter study of a case: every point a run, one table "
+                                                "(threads here, or MPI ranks under mpirun/srun)");
+  sweep_cmd->add_option("study", sw.study, "study file (docs/sweep.md)")->required();
+  sweep_cmd->add_option("--out", sw.out, "sweep folder (default: the study's directory, else results/<name>)");
+  sweep_cmd->add_option("--jobs", sw.jobs, "points at a time, one thread each (default: the cores)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  sweep_cmd->add_option("--point", sw.point, "run only point I (1-based; job-array tasks), no tables")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
+  sweep_cmd->add_option("--emit", sw.emit, "write job scripts instead of running: slurm-array");
+  sweep_cmd->add_flag("--quiet", sw.quiet, "no progress on stderr");
+
+  DakotaArgs dk;
+  auto* dakota_cmd = app.add_subcommand("dakota", "Dakota analysis driver: read Dakota's parameters file, run the "
+                                                  "point, write Dakota's results file (docs/sweep.md)");
+  dakota_cmd->add_option("study", dk.study, "study file with a [dakota] table")->required();
+  dakota_cmd->add_option("parameters", dk.parameters, "Dakota parameters file (standard or APREPRO format)")->required();
+  dakota_cmd->add_option("results", dk.results, "Dakota results file to write")->required();
+
   auto* cases = app.add_subcommand("cases", "list the bundled cases");
   auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");
 
@@ -325,6 +461,8 @@ int main(int argc, char** argv) {
     if (*frf) return cmd_frf(case_arg, out, sets);
     if (*check) return cmd_check(case_arg, sets);
     if (*analyze) return cmd_analyze(an);
+    if (*sweep_cmd) return cmd_sweep(sw, argc, argv);
+    if (*dakota_cmd) return cmd_dakota(dk);
     if (*cases) return cmd_cases();
     if (*fmt_cmd) {
       fmt::print("{}", config::case_format_reference());

@@ -127,7 +127,8 @@ RunResult run_built(Model model, const RunOptions& o, std::optional<CaseSpectra>
   RunResult r{std::move(model), {}, {}, {}, {}, {}, 0};
   r.warnings = r.model.warnings;
   if (o.built) o.built(r.model);
-  std::future<void> rail_radiation = start_rail_radiation(r.model);
+  std::future<void> rail_radiation;
+  if (!o.single_thread) rail_radiation = start_rail_radiation(r.model);
   r.solution = solve(r.model, o.progress, spectra);
   if (rail_radiation.valid()) rail_radiation.get();
   if (r.model.resolved.sound.enabled || r.model.frequency_domain()) {

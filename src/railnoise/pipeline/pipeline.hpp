@@ -37,6 +37,9 @@ struct RunOptions {
   std::function<void(const Model&)> built;             // after build, before solve (warnings, sizes)
   std::function<void(double)> geometry_progress;       // rolling-circle precomputation (fraction)
   std::function<void(double)> bem_progress;            // 2D BEM of the rail's radiation (fraction)
+  // One thread only: the rail's BEM is not solved beside the time loop (a sweep's points run on
+  // all cores at once, one thread each).
+  bool single_thread = false;
 };
 
 // Stage 2: the solver's result, by domain.
@@ -98,10 +101,12 @@ RunResult run_built(Model model, const RunOptions& options, std::optional<CaseSp
 std::string results_directory(const config::Case& c, const std::string& out_option = "");
 // Writes the run's files into dir and returns their names, in the order written. The folder is
 // replaced as a whole (output::StagedFolder): no file of an earlier run survives.
-std::vector<std::string> write(const RunResult& r, const std::string& dir);
+// single_thread: the time history is not written on a second thread (the files are the same).
+std::vector<std::string> write(const RunResult& r, const std::string& dir, bool single_thread = false);
 // The same from the stages (sound may be null for a time-domain run without sound).
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                               const acoustics::SoundResult* sound_without_defects, const std::string& dir);
+                               const acoustics::SoundResult* sound_without_defects, const std::string& dir,
+                               bool single_thread = false);
 // summary.json of a run, as written.
 std::string summary_json(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                          const acoustics::SoundResult* sound_without_defects);

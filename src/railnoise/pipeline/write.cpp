@@ -163,7 +163,8 @@ std::string summary_json(const Model& m, const Solution& s, const acoustics::Sou
 }
 
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                               const acoustics::SoundResult* without, const std::string& final_dir) {
+                               const acoustics::SoundResult* without, const std::string& final_dir,
+                               bool single_thread) {
   check_same_model(m, s);
   output::StagedFolder folder(final_dir);
   const std::string dir = folder.path();
@@ -173,7 +174,9 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
   // naming the file). Should this thread throw first (its error is then the one reported), the
   // future's destructor waits for the other thread before the folder's removes the staging folder.
   std::future<std::vector<std::string>> history;
-  if (s.time) history = std::async(std::launch::async, [&m, &s, dir] { return write_time_history(m, *s.time, dir); });
+  if (s.time)
+    history = std::async(single_thread ? std::launch::deferred : std::launch::async,
+                         [&m, &s, dir] { return write_time_history(m, *s.time, dir); });
   output::write_file_atomic(dir + "/case.resolved.toml", config::write_resolved_case(m.resolved, resolved_notes(m)));
   std::optional<output::BandTable> spectra;  // spectra.csv and summary.json's "spectra": one table
   std::vector<std::string> others;
@@ -198,9 +201,9 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
   return files;
 }
 
-std::vector<std::string> write(const RunResult& r, const std::string& dir) {
+std::vector<std::string> write(const RunResult& r, const std::string& dir, bool single_thread) {
   return write(r.model, r.solution, r.sound ? &*r.sound : nullptr,
-               r.sound_without_defects ? &*r.sound_without_defects : nullptr, dir);
+               r.sound_without_defects ? &*r.sound_without_defects : nullptr, dir, single_thread);
 }
 
 std::string frf_directory(const config::Case& c, const std::string& out_option) {
