@@ -6,8 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -54,6 +58,21 @@ void check_sweep_folder(const std::string& dir) {
                               dir));
   fs::create_directories(points_folder(dir), ec);
   if (ec) throw IoError(fmt::format("{}: cannot create ({})", points_folder(dir), ec.message()));
+}
+
+// The staging folders of point writes whose process has died (a killed sweep): never a point's
+// results (a point counts only with its record), removed so that they do not pile up. A staging
+// folder is ".<id>.partial-<pid>" (output::StagedFolder); one of a live process is left alone.
+void remove_dead_staging(const std::string& dir) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(points_folder(dir), ec)) {
+    const std::string name = e.path().filename().string();
+    const auto at = name.rfind(".partial-");
+    if (name.front() != '.' || at == std::string::npos) continue;
+    const long pid = std::strtol(name.c_str() + at + 9, nullptr, 10);
+    if (pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)) continue;
+    fs::remove_all(e.path(), ec);
+  }
 }
 
 // Threads here: each takes the next point until none is left.
@@ -270,6 +289,7 @@ SweepResult run_sweep(const Study& s, const SweepOptions& o) {
   }
   check_sweep_folder(dir);
   const output::FolderLock lock(dir);
+  remove_dead_staging(dir);
   const std::uint32_t crc = case_crc32(s);
   r.outcomes.resize(r.points.size());
   const std::vector<std::size_t> todo = points_to_run(s, r.points, dir, r.outcomes, message);
