@@ -16,6 +16,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <sstream>
 
 #include "railnoise/analysis/analyze.hpp"
@@ -272,17 +273,28 @@ std::function<void(const std::string&)> sweep_messages(bool quiet) {
   return [](const std::string& m) { fmt::print(stderr, "railnoise: {}\n", escape_control_characters(m, true)); };
 }
 
-// Each distinct warning of the points once, with how many points gave it.
+// Each warning of the points once (warnings that differ only in their numbers, e.g. a seed, are
+// one), with how many points gave it.
 void print_sweep_warnings(const sweep::SweepResult& r) {
-  std::vector<std::pair<std::string, std::size_t>> seen;
+  struct Seen {
+    std::string pattern, first;
+    std::size_t count = 0;
+    bool varies = false;
+  };
+  static const std::regex numbers("[0-9][0-9.e+-]*");
+  std::vector<Seen> seen;
   for (const auto& o : r.outcomes)
     for (const auto& w : o.warnings) {
-      auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& x) { return x.first == w; });
-      if (it == seen.end()) seen.emplace_back(w, 1);
-      else ++it->second;
+      const std::string pattern = std::regex_replace(w, numbers, "#");
+      auto it = std::find_if(seen.begin(), seen.end(), [&](const Seen& x) { return x.pattern == pattern; });
+      if (it == seen.end()) it = seen.insert(seen.end(), Seen{pattern, w, 0, false});
+      ++it->count;
+      it->varies = it->varies || w != it->first;
     }
-  for (const auto& [w, n] : seen)
-    print_warnings({n == r.points.size() ? w : fmt::format("{} (at {} of the {} points)", w, n, r.points.size())});
+  for (const auto& s : seen) {
+    const std::string where = s.count == r.points.size() ? "at every point" : fmt::format("at {} of the {} points", s.count, r.points.size());
+    print_warnings({fmt::format("{} ({}{})", s.first, where, s.varies ? ", with other numbers at the others" : "")});
+  }
 }
 
 int report_sweep(const sweep::SweepResult& r, const std::string& dir) {

@@ -311,3 +311,49 @@ TEST(SweepCli, BadPointsAreFoundBeforeAnythingRuns) {
   EXPECT_NE(o.output.find("holds files that are not a railnoise sweep's"), std::string::npos) << o.output;
   fs::remove_all(d);
 }
+
+namespace {
+
+// mean, ci_low, ci_high of a figure in sweep_statistics.csv.
+std::array<double, 3> statistic(const fs::path& csv, const std::string& figure) {
+  std::istringstream in(read_text(csv));
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("," + figure + ",") == std::string::npos) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    return {std::stod(cells[3]), std::stod(cells[5]), std::stod(cells[6])};
+  }
+  ADD_FAILURE() << figure << " not in " << csv;
+  return {0, 0, 0};
+}
+
+}  // namespace
+
+TEST(SweepCli, MonteCarloMeanOf16SeedsHoldsThe64SeedMeanInItsInterval) {
+  const fs::path d = fresh_dir("monte-carlo");
+  const std::string body = "case = \"wheel_flat_150kmh\"\n[set]\n\"run.travel_distance\" = \"1.2 m\"\n"
+                           "\"vehicle.flats\" = []\n\"track.roughness\" = \"iso3095\"\n"
+                           "\"sound.compare_without_flats\" = false\n[monte_carlo]\nrealisations = ";
+  write_text(d / "mc16.toml", body + "16\n");
+  write_text(d / "mc64.toml", body + "64\n");
+  const std::string out = (d / "mc").string();
+  const auto r16 = run_railnoise({"sweep", (d / "mc16.toml").string(), "--out", out, "--quiet"});
+  ASSERT_EQ(r16.rc, 0) << r16.output;
+  const std::string figure = "LAeq_dBA[iso3095_7.5m_1.2m/efficiency]";
+  const auto s16 = statistic(d / "mc" / "sweep_statistics.csv", figure);
+  // The 64-seed study shares its first 16 points (seeds 1..16) with the 16-seed one: reused.
+  const auto r64 = run_railnoise({"sweep", (d / "mc64.toml").string(), "--out", out, "--quiet"});
+  ASSERT_EQ(r64.rc, 0) << r64.output;
+  EXPECT_NE(r64.output.find("48 ran, 16 reused"), std::string::npos) << r64.output;
+  const auto s64 = statistic(d / "mc" / "sweep_statistics.csv", figure);
+  // The seeds spread L_Aeq (roughness phases differ), and the 16-seed 95 % interval of the mean
+  // holds the 64-seed mean; the 64-seed interval is about half as wide (1/sqrt(n)).
+  EXPECT_GT(s16[2] - s16[1], 0.05);
+  EXPECT_GE(s64[0], s16[1]);
+  EXPECT_LE(s64[0], s16[2]);
+  EXPECT_NEAR((s64[2] - s64[1]) / (s16[2] - s16[1]), 0.5, 0.2);
+  std::printf("L_Aeq over 16 seeds: %.2f dB(A), 95 %% CI [%.2f, %.2f]; over 64: %.2f [%.2f, %.2f]\n", s16[0], s16[1],
+              s16[2], s64[0], s64[1], s64[2]);
+  fs::remove_all(d);
+}
