@@ -89,7 +89,7 @@ int cmd_speed_study(const config::Case& c, const std::string& out, bool quiet) {
   for (const auto& s : st.series)
     fmt::print("{} ({}): L = {:.2f} + {:.4f} V[km/h] dB(A), L = {:.2f} + {:.2f} lg V dB(A)\n", s.receiver, s.model,
                s.linear_kmh.intercept, s.linear_kmh.slope, s.log10.intercept, s.log10.slope);
-  fmt::print("results in {}/ (speed_study.csv, speed_study.json, one folder per speed)\n", dir);
+  fmt::print("results in {}/ (speed_study.csv, speed_study_fits.csv, speed_study.json, one folder per speed)\n", dir);
   return 0;
 }
 
@@ -266,6 +266,7 @@ struct SweepArgs {
   std::size_t jobs = 0;
   std::size_t point = 0;  // 1-based; 0: every point
   bool quiet = false;
+  bool check = false;
 };
 
 std::function<void(const std::string&)> sweep_messages(bool quiet) {
@@ -351,8 +352,31 @@ int mpi_sweep(const sweep::Study& study, sweep::SweepOptions o, int& argc, char*
 }
 #endif
 
+// A study argument: a file, or the name of a bundled study (studies/, beside the executable's
+// cases/ or in the source tree).
+std::string find_study(const std::string& arg) {
+  std::error_code ec;
+  if (fs::is_regular_file(arg, ec) || arg.find('/') != std::string::npos) return arg;
+  std::vector<fs::path> folders;
+  for (const auto& c : exe_case_folders()) folders.push_back(fs::path(c).parent_path() / "studies");
+  folders.push_back(fs::path(RAILNOISE_SOURCE_DIR) / "studies");
+  const std::string name = arg.ends_with(".toml") ? arg : arg + ".toml";
+  for (const auto& f : folders)
+    if (fs::is_regular_file(f / name, ec)) return (f / name).string();
+  return arg;  // read_study_file reports it
+}
+
+int check_sweep(const sweep::Study& study, const std::string& dir) {
+  const auto points = sweep::make_points(study);
+  sweep::check_points(study, points);
+  fmt::print("{}: ok ({} point(s) of {}, method {}; results into {}/)\n", study.name, points.size(), study.case_file,
+             study.method, dir);
+  return 0;
+}
+
 int cmd_sweep(const SweepArgs& a, int& argc, char**& argv) {
-  const sweep::Study study = sweep::read_study_file(a.study, exe_case_folders());
+  const sweep::Study study = sweep::read_study_file(find_study(a.study), exe_case_folders());
+  if (a.check) return check_sweep(study, sweep::sweep_directory(study, a.out));
   const std::string dir = sweep::sweep_directory(study, a.out);
   if (!a.emit.empty()) {
     if (a.emit != "slurm-array")
@@ -375,7 +399,7 @@ struct DakotaArgs {
 };
 
 int cmd_dakota(const DakotaArgs& a) {
-  const sweep::Study study = sweep::read_study_file(a.study, exe_case_folders());
+  const sweep::Study study = sweep::read_study_file(find_study(a.study), exe_case_folders());
   const auto r = sweep::run_dakota_evaluation(study, a.parameters, a.results, sweep::sweep_directory(study));
   fmt::print("railnoise dakota: evaluation {} ({}) -> {}\n", r.evaluation, r.point_description, a.results);
   return 0;
@@ -400,6 +424,45 @@ int cmd_cases() {
     return 0;
   }
   return 0;
+}
+
+// railnoise analyze (measured CSV and WAV signals).
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& an) {
+  auto* analyze = app.add_subcommand("analyze", "band levels, overall and Fast levels, filtered signals of a measured "
+                                                "CSV (time column + signals) or WAV file");
+  analyze->add_option("input", an.input, "CSV or WAV file")->required();
+  analyze->add_option("--column", an.options.columns, "signal column to analyse (repeatable; WAV: ch1, ch2, ...)")->take_all();
+  analyze->add_option("--quantity", an.options.quantity, "acceleration|velocity|pressure|force (default: from the column names; WAV: pressure)");
+  analyze->add_option("--bands", an.options.bands, "third-octave|octave (default third-octave)");
+  analyze->add_option("--weighting", an.options.weighting, "A|C|Z for band, Leq and Fast levels (default Z)");
+  analyze->add_option("--method", an.options.method, "band levels by fft (default, as spectra.csv) or filter-bank");
+  analyze->add_option("--lowpass", an.options.lowpass, "write zero-phase low-pass filtered signals, e.g. \"2 kHz\"");
+  analyze->add_flag("--wavelet", an.options.wavelet, "write the Morlet wavelet power map");
+  analyze->add_option("--calibration", an.options.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
+  analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
+  return analyze;
+}
+
+// railnoise sweep and railnoise dakota (docs/sweep.md).
+std::pair<CLI::App*, CLI::App*> add_study_commands(CLI::App& app, SweepArgs& sw, DakotaArgs& dk) {
+  auto* sweep_cmd = app.add_subcommand("sweep", "parameter study of a case: every point a run, one table "
+                                                "(threads here, or MPI ranks under mpirun/srun)");
+  sweep_cmd->add_option("study", sw.study, "study file (docs/sweep.md) or bundled study name (studies/)")->required();
+  sweep_cmd->add_option("--out", sw.out, "sweep folder (default: the study's directory, else results/<name>)");
+  sweep_cmd->add_option("--jobs", sw.jobs, "points at a time, one thread each (default: the cores)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
+  sweep_cmd->add_option("--point", sw.point, "run only point I (1-based; job-array tasks), no tables")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
+  sweep_cmd->add_option("--emit", sw.emit, "write job scripts instead of running: slurm-array");
+  sweep_cmd->add_flag("--quiet", sw.quiet, "no progress on stderr");
+  sweep_cmd->add_flag("--check", sw.check, "read the study and check every point's case; run nothing");
+
+  auto* dakota_cmd = app.add_subcommand("dakota", "Dakota analysis driver: read Dakota's parameters file, run the "
+                                                  "point, write Dakota's results file (docs/sweep.md)");
+  dakota_cmd->add_option("study", dk.study, "study file with a [dakota] table")->required();
+  dakota_cmd->add_option("parameters", dk.parameters, "Dakota parameters file (standard or APREPRO format)")->required();
+  dakota_cmd->add_option("results", dk.results, "Dakota results file to write")->required();
+  return {sweep_cmd, dakota_cmd};
 }
 
 }  // namespace
@@ -428,37 +491,11 @@ int main(int argc, char** argv) {
   check->add_option("--set", sets, "override a key")->take_all();
 
   AnalyzeArgs an;
-  auto* analyze = app.add_subcommand("analyze", "band levels, overall and Fast levels, filtered signals of a measured "
-                                                "CSV (time column + signals) or WAV file");
-  analyze->add_option("input", an.input, "CSV or WAV file")->required();
-  analyze->add_option("--column", an.options.columns, "signal column to analyse (repeatable; WAV: ch1, ch2, ...)")->take_all();
-  analyze->add_option("--quantity", an.options.quantity, "acceleration|velocity|pressure|force (default: from the column names; WAV: pressure)");
-  analyze->add_option("--bands", an.options.bands, "third-octave|octave (default third-octave)");
-  analyze->add_option("--weighting", an.options.weighting, "A|C|Z for band, Leq and Fast levels (default Z)");
-  analyze->add_option("--method", an.options.method, "band levels by fft (default, as spectra.csv) or filter-bank");
-  analyze->add_option("--lowpass", an.options.lowpass, "write zero-phase low-pass filtered signals, e.g. \"2 kHz\"");
-  analyze->add_flag("--wavelet", an.options.wavelet, "write the Morlet wavelet power map");
-  analyze->add_option("--calibration", an.options.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
-  analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
+  auto* analyze = add_analyze_command(app, an);
 
   SweepArgs sw;
-  auto* sweep_cmd = app.add_subcommand("sweep", "parameter study of a case: every point a run, one table "
-                                                "(threads here, or MPI ranks under mpirun/srun)");
-  sweep_cmd->add_option("study", sw.study, "study file (docs/sweep.md)")->required();
-  sweep_cmd->add_option("--out", sw.out, "sweep folder (default: the study's directory, else results/<name>)");
-  sweep_cmd->add_option("--jobs", sw.jobs, "points at a time, one thread each (default: the cores)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{1024}));
-  sweep_cmd->add_option("--point", sw.point, "run only point I (1-based; job-array tasks), no tables")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000000}));
-  sweep_cmd->add_option("--emit", sw.emit, "write job scripts instead of running: slurm-array");
-  sweep_cmd->add_flag("--quiet", sw.quiet, "no progress on stderr");
-
   DakotaArgs dk;
-  auto* dakota_cmd = app.add_subcommand("dakota", "Dakota analysis driver: read Dakota's parameters file, run the "
-                                                  "point, write Dakota's results file (docs/sweep.md)");
-  dakota_cmd->add_option("study", dk.study, "study file with a [dakota] table")->required();
-  dakota_cmd->add_option("parameters", dk.parameters, "Dakota parameters file (standard or APREPRO format)")->required();
-  dakota_cmd->add_option("results", dk.results, "Dakota results file to write")->required();
+  const auto [sweep_cmd, dakota_cmd] = add_study_commands(app, sw, dk);
 
   auto* cases = app.add_subcommand("cases", "list the bundled cases");
   auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");

@@ -29,7 +29,7 @@ Solution = _core.Solution
 VibrationField = _core.VibrationField
 
 __all__ = ["Case", "load_case", "cases", "check", "build", "solve", "vibration_field", "sound", "run",
-           "RunResult", "Sound", "speed_study", "SpeedStudy", "frf", "analyze", "InputError", "ResourceError", "NumericalError", "IoError",
+           "RunResult", "Sound", "speed_study", "SpeedStudy", "sweep", "Sweep", "frf", "analyze", "InputError", "ResourceError", "NumericalError", "IoError",
            "Diagnostic", "Model", "Solution", "VibrationField", "case_format"]
 
 
@@ -304,7 +304,8 @@ class SpeedStudy:
         self.speeds_km_per_h = d["speeds_km_per_h"]
         self.peak_contact_force_N = d["peak_contact_force_N"]
         self.series = d["series"]
-        self.csv = d["csv"]
+        self.csv = d["csv"]  # speed_study.csv: one row per receiver, model and speed
+        self.fits_csv = d["fits_csv"]  # speed_study_fits.csv: one row per receiver, model and fit
 
     def __repr__(self):
         fits = "; ".join(f"{s['receiver']} ({s['model']}): L = {s['fit_linear']['a_dB']:.2f} + "
@@ -315,6 +316,30 @@ class SpeedStudy:
 def speed_study(case, directory=None, progress=None):
     """Runs the case at each of its run.speeds (written to directory if given, as the CLI)."""
     return SpeedStudy(_core.speed_study(_case(case)._data, os.fspath(directory) if directory else "", progress))
+
+
+class Sweep:
+    """A study's results (railnoise sweep): table (sweep.csv as text), points (id, inputs, status,
+    error), files (the tables written into directory). pandas: pd.read_csv(sweep.directory + "/sweep.csv")."""
+
+    def __init__(self, d):
+        self.directory = d["directory"]
+        self.csv = d["csv"]
+        self.points = d["points"]
+        self.files = d["files"]
+
+    @property
+    def failed(self):
+        return [p for p in self.points if p["status"] == "failed"]
+
+    def __repr__(self):
+        return f"<railnoise.Sweep {len(self.points)} points in {self.directory}, {len(self.failed)} failed>"
+
+
+def sweep(study, directory=None, jobs=0):
+    """Runs a study file (docs/sweep.md) on `jobs` threads (0: the cores); complete points in
+    directory are reused, as by `railnoise sweep`."""
+    return Sweep(_core.sweep(os.fspath(study), os.fspath(directory) if directory else "", jobs))
 
 
 def frf(case):

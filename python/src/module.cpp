@@ -19,6 +19,7 @@
 #include "railnoise/output/sound_output.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
+#include "railnoise/sweep/runner.hpp"
 
 namespace py = pybind11;
 using namespace railnoise;
@@ -508,6 +509,7 @@ py::dict speed_study_dict(const study::SpeedStudy& st) {
   d["peak_contact_force_N"] = peaks;
   d["series"] = json_to_python(study::speed_study_json(st));
   d["csv"] = study::speed_study_csv(st);
+  d["fits_csv"] = study::speed_study_fits_csv(st);
   return d;
 }
 
@@ -525,6 +527,45 @@ void bind_study(py::module_& m) {
         return speed_study_dict(st);
       },
       py::arg("case"), py::arg("directory") = "", py::arg("progress") = py::none());
+}
+
+// railnoise sweep: the sweep's tables as text and its points' outcomes.
+py::dict sweep_dict(const sweep::SweepResult& r, const std::string& dir) {
+  py::dict d;
+  d["directory"] = dir;
+  d["csv"] = sweep::sweep_csv(r.table);
+  py::list points;
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    py::dict p;
+    p["id"] = r.points[i].id;
+    p["inputs"] = r.points[i].describe();
+    const auto& o = r.outcomes[i];
+    p["status"] = o.status == sweep::PointOutcome::Status::failed ? "failed"
+                  : o.status == sweep::PointOutcome::Status::reused ? "reused" : "ran";
+    p["error"] = o.error;
+    points.append(p);
+  }
+  d["points"] = points;
+  d["files"] = r.files;
+  return d;
+}
+
+void bind_sweep(py::module_& m) {
+  m.def(
+      "sweep",
+      [](const std::string& study_file, const std::string& directory, std::size_t jobs) {
+        const sweep::Study study = sweep::read_study_file(study_file);
+        sweep::SweepOptions o;
+        o.directory = sweep::sweep_directory(study, directory);
+        o.jobs = jobs;
+        sweep::SweepResult r;
+        {
+          py::gil_scoped_release release;
+          r = sweep::run_sweep(study, o);
+        }
+        return sweep_dict(r, o.directory);
+      },
+      py::arg("study"), py::arg("directory") = "", py::arg("jobs") = 0);
 }
 
 // The analysis reports the command line's option names (--column, --calibration): give the
@@ -589,5 +630,6 @@ PYBIND11_MODULE(_railnoise, m) {
   bind_run(m);
   bind_frf(m);
   bind_study(m);
+  bind_sweep(m);
   bind_analysis(m);
 }

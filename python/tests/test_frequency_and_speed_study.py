@@ -107,13 +107,15 @@ def test_speed_study_writes_what_the_cli_writes(cli, tmp_path):
         return sorted(str(p.relative_to(root)) for p in root.rglob("*"))
 
     assert tree(py_dir) == tree(cli_dir)
-    assert {"speed_study.csv", "speed_study.json", "speed_120kmh", "speed_200kmh"} <= set(tree(py_dir))
+    assert {"speed_study.csv", "speed_study_fits.csv", "speed_study.json", "speed_120kmh", "speed_200kmh"} <= set(tree(py_dir))
     py = json.loads((py_dir / "speed_study.json").read_text())
     cl = json.loads((cli_dir / "speed_study.json").read_text())
     compare(py, cl)
     # the returned series are the file's
     assert (py_dir / "speed_study.csv").read_text() == study.csv
     assert (py_dir / "speed_study.csv").read_text() == (cli_dir / "speed_study.csv").read_text()
+    assert (py_dir / "speed_study_fits.csv").read_text() == study.fits_csv
+    assert (py_dir / "speed_study_fits.csv").read_text() == (cli_dir / "speed_study_fits.csv").read_text()
 
 
 def test_speed_study_progress_and_cancel():

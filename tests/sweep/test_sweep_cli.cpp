@@ -106,6 +106,25 @@ fs::path write_study(const fs::path& dir, const std::string& travel = "1.2 m",
   return dir / "study.toml";
 }
 
+// A tidy table: one header line, then rows of as many cells as the header (RFC 4180 quoting),
+// no comments, no blank lines.
+void expect_tidy(const std::string& csv, const std::string& name) {
+  std::istringstream in(csv);
+  std::size_t width = 0, rows = 0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    ASSERT_FALSE(line.empty() || line[0] == '#') << name << " line " << rows + 1 << ": " << line;
+    std::size_t cells = 1;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      if (c == ',' && !quoted) ++cells;
+    }
+    if (rows == 0) width = cells;
+    EXPECT_EQ(cells, width) << name << " line " << rows + 1 << ": " << line;
+  }
+  EXPECT_GE(rows, 2u) << name;
+}
+
 // summary.json without the wall times (the one thing that differs between two runs).
 nlohmann::json summary_without_times(const fs::path& p) {
   auto j = nlohmann::json::parse(read_text(p));
@@ -139,6 +158,8 @@ TEST(SweepCli, TableEqualsThePointsRunOneByOne) {
     const std::string line = table.substr(table.find(id + ","), table.find('\n', table.find(id + ",")) - table.find(id + ","));
     for (const auto& [name, value] : figures) EXPECT_NE(line.find(fmt::format(",{}", value)), std::string::npos) << name;
   }
+  expect_tidy(read_text(d / "sweep" / "sweep.csv"), "sweep.csv");
+  expect_tidy(read_text(d / "sweep" / "sweep_fits.csv"), "sweep_fits.csv");
   // One thread gives the same table as two.
   const auto serial = run_railnoise({"sweep", study.string(), "--out", (d / "serial").string(), "--jobs", "1", "--quiet"});
   ASSERT_EQ(serial.rc, 0) << serial.output;
@@ -355,5 +376,58 @@ TEST(SweepCli, MonteCarloMeanOf16SeedsHoldsThe64SeedMeanInItsInterval) {
   EXPECT_NEAR((s64[2] - s64[1]) / (s16[2] - s16[1]), 0.5, 0.2);
   std::printf("L_Aeq over 16 seeds: %.2f dB(A), 95 %% CI [%.2f, %.2f]; over 64: %.2f [%.2f, %.2f]\n", s16[0], s16[1],
               s16[2], s64[0], s64[1], s64[2]);
+  fs::remove_all(d);
+}
+
+TEST(SweepCli, SpeedStudyTablesAreTidy) {
+  const fs::path d = fresh_dir("speed-study");
+  const auto r = run_railnoise({"run", "urban_rolling_noise", "--quiet", "--out", (d / "s").string(), "--set",
+                                "run.domain=\"frequency\""});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  expect_tidy(read_text(d / "s" / "speed_study.csv"), "speed_study.csv");
+  expect_tidy(read_text(d / "s" / "speed_study_fits.csv"), "speed_study_fits.csv");
+  EXPECT_EQ(read_text(d / "s" / "speed_study_fits.csv").rfind("receiver,model,fit,a_dB,slope,rms_residual_dB\n", 0), 0u);
+  fs::remove_all(d);
+}
+
+TEST(SweepCli, EveryBundledStudyChecks) {
+  int studies = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(RAILNOISE_SOURCE_DIR) / "studies")) {
+    if (e.path().extension() != ".toml") continue;
+    ++studies;
+    const auto r = run_railnoise({"sweep", e.path().stem().string(), "--check"});
+    EXPECT_EQ(r.rc, 0) << e.path() << "\n" << r.output;
+    EXPECT_NE(r.output.find(": ok ("), std::string::npos) << r.output;
+  }
+  EXPECT_GE(studies, 6);
+}
+
+// Found while writing the Monte-Carlo check: the benchmark case's custom rail with sound on failed
+// at the sound stage, after the whole time loop. check (and so a sweep's point check) finds it.
+TEST(SweepCli, CustomRailWithSoundNeedsItsWidthsBeforeTheRun) {
+  const auto r = run_railnoise({"check", kCase, "--set", "sound.enabled=true"});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find("track.rail.head_width: a custom rail section with sound.enabled needs the rail's "
+                          "head and foot width"), std::string::npos) << r.output;
+  const auto ok = run_railnoise({"check", kCase, "--set", "sound.enabled=true", "track.rail.head_width=\"70 mm\"",
+                                 "track.rail.foot_width=\"140 mm\""});
+  EXPECT_EQ(ok.rc, 0) << ok.output;
+}
+
+// run.speeds is a sweep of run.speed: the speed study's folders and the sweep's points agree.
+TEST(SweepCli, SpeedStudyEqualsTheSweepOfRunSpeed) {
+  const fs::path d = fresh_dir("speeds");
+  const auto st = run_railnoise({"run", "urban_rolling_noise", "--quiet", "--out", (d / "study").string(), "--set",
+                                 "run.domain=\"frequency\""});
+  ASSERT_EQ(st.rc, 0) << st.output;
+  write_text(d / "s.toml", "case = \"urban_rolling_noise\"\n[set]\n\"run.speeds\" = []\n\"run.domain\" = \"frequency\"\n"
+                           "[[vary]]\nkey = \"run.speed\"\nvalues = [\"120 km/h\", \"140 km/h\", \"160 km/h\", \"200 km/h\"]\n");
+  const auto sw = run_railnoise({"sweep", (d / "s.toml").string(), "--out", (d / "sweep").string(), "--quiet"});
+  ASSERT_EQ(sw.rc, 0) << sw.output;
+  const char* folders[] = {"speed_120kmh", "speed_140kmh", "speed_160kmh", "speed_200kmh"};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(summary_without_times(d / "study" / folders[i] / "summary.json"),
+              summary_without_times(d / "sweep" / "points" / fmt::format("point_{:04d}", i + 1) / "summary.json"))
+        << folders[i];
   fs::remove_all(d);
 }

@@ -22,7 +22,7 @@ void visit(FieldVisitor& v, RunOptions& o) {
                       "waves reflected at the ends come back attenuated by at least 40 dB");
   v.quantity_list("speeds", o.speeds_m_per_s, kSpeed, in_range(0, 150, false, true),
                   "speed study: run the case at each of these speeds (e.g. [\"120 km/h\", \"160 km/h\"]) and "
-                  "write speed_study.csv with the levels and the fits L = a + b V and L = a + k lg V; each "
+                  "write speed_study.csv with the levels and speed_study_fits.csv with the fits L = a + b V and L = a + k lg V; each "
                   "run in its own subfolder");
   v.text("domain", o.domain, {"time", "frequency"},
          "time: the nonlinear time-domain engine (impacts, roughness); frequency: the linear frequency-domain "

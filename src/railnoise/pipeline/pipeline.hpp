@@ -112,7 +112,8 @@ std::string summary_json(const Model& m, const Solution& s, const acoustics::Sou
                          const acoustics::SoundResult* sound_without_defects);
 
 // The case at each speed of run.speeds (sound must be enabled): each run's results into
-// <dir>/speed_<V>kmh/, then speed_study.csv and speed_study.json into dir (dir "": no files).
+// <dir>/speed_<V>kmh/, then speed_study.csv, speed_study_fits.csv and speed_study.json into dir
+// (dir "": no files).
 // The points run on up to run.threads threads, as many as the memory budget holds at once
 // (speed_study.cpp); the results, the files and the errors are those of one point after the
 // other. The callbacks of `options` are called from one thread at a time (not always the

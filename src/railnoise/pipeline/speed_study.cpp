@@ -394,6 +394,7 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
   study::fit_series(st);
   if (folder && !st.points.empty()) {
     output::write_file_atomic(folder->path() + "/speed_study.csv", study::speed_study_csv(st));
+    output::write_file_atomic(folder->path() + "/speed_study_fits.csv", study::speed_study_fits_csv(st));
     output::write_file_atomic(folder->path() + "/speed_study.json", study::speed_study_json(st));
     folder->commit();
   }

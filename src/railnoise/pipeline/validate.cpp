@@ -173,6 +173,18 @@ void check_rail_section_polygon(const Case& c, std::vector<Diagnostic>& p) {
   }
 }
 
+// The sound stage needs the rail's radiating width h = 2 (head + foot width) (seed 001 eq. 8):
+// the built-in sections carry it, a custom section must give it.
+void check_custom_rail_widths(const Case& c, std::vector<Diagnostic>& p) {
+  if (!c.sound.enabled || c.track.rail.section != "custom") return;
+  for (const auto& [key, value] : {std::pair{"track.rail.head_width", c.track.rail.head_width_m},
+                                   std::pair{"track.rail.foot_width", c.track.rail.foot_width_m}})
+    if (!value)
+      p.push_back(at_key(c, key, "a custom rail section with sound.enabled needs the rail's head and foot width "
+                                 "(the radiating width of seed 001 eq. 8), e.g. head_width = \"70 mm\", "
+                                 "foot_width = \"140 mm\" for a 54E1-like rail"));
+}
+
 // Files that must exist, with heights a running surface can have: above 10 % of the wheel radius
 // a profile is not a surface the rolling-circle model can roll over (millimetres read as metres?).
 void check_files(const Case& c, std::vector<Diagnostic>& p) {
@@ -256,6 +268,7 @@ std::vector<Diagnostic> validate_case(const Case& c) {
   check_sizes(c, p);
   check_positions(c, p);
   check_rail_section_polygon(c, p);
+  check_custom_rail_widths(c, p);
   check_files(c, p);
   return p;
 }

@@ -78,10 +78,7 @@ std::string speed_study_json(const SpeedStudy& st) {
 }
 
 std::string speed_study_csv(const SpeedStudy& s) {
-  std::string out =
-      "# railnoise speed study: L_Aeq per receiver and model, the A-weighted band levels, and the least-squares fits\n"
-      "# L = a + b V (V in km/h) and L = a + k lg V, one line per fit after the data\n"
-      "receiver,model,speed_km_per_h,LAeq_dBA";
+  std::string out = "receiver,model,speed_km_per_h,LAeq_dBA";
   // The bands common to every speed: those of the shortest run (the highest speed).
   std::size_t ref = 0;
   for (std::size_t i = 0; i < s.points.size(); ++i)
@@ -107,7 +104,11 @@ std::string speed_study_csv(const SpeedStudy& s) {
       out += "\n";
     }
   }
-  out += "\n# fits\nreceiver,model,fit,a_dB,slope,rms_residual_dB\n";
+  return out;
+}
+
+std::string speed_study_fits_csv(const SpeedStudy& s) {
+  std::string out = "receiver,model,fit,a_dB,slope,rms_residual_dB\n";
   for (const auto& se : s.series) {
     fmt::format_to(std::back_inserter(out), "{},{},L=a+b*V_kmh,{:.4f},{:.6f},{:.4f}\n", se.receiver, se.model,
                    se.linear_kmh.intercept, se.linear_kmh.slope, se.linear_kmh.rms_residual);

@@ -41,7 +41,10 @@ struct SpeedStudy {
 // the fits when there are at least two speeds. pipeline::run_speed_study runs the points.
 void fit_series(SpeedStudy& s);
 
+// speed_study.csv: one row per receiver, model and speed (L_Aeq and the A-weighted band levels).
 std::string speed_study_csv(const SpeedStudy& s);
+// speed_study_fits.csv: one row per receiver, model and fit (L = a + b V, L = a + k lg V, V in km/h).
+std::string speed_study_fits_csv(const SpeedStudy& s);
 std::string speed_study_json(const SpeedStudy& s);
 
 }  // namespace railnoise::study

@@ -143,7 +143,7 @@ void worker(const Session&, const Study& study, const std::vector<Point>& points
     MPI_Recv(&index, 1, MPI_INT64_T, 0, kAssign, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (index < 0 || static_cast<std::size_t>(index) >= points.size()) return;
     const Point& p = points[static_cast<std::size_t>(index)];
-    last = PointOutcome{p.index, p.id, PointOutcome::Status::failed, "", 0};
+    last = PointOutcome{p.index, p.id, PointOutcome::Status::failed, "", 0, {}};
     try {
       last = run_point(study, p, dir);
     } catch (const std::exception& e) {

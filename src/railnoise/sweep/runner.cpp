@@ -183,7 +183,7 @@ void check_points(const Study& s, const std::vector<Point>& points) {
 
 PointOutcome run_point(const Study& s, const Point& p, const std::string& dir) {
   const auto t0 = std::chrono::steady_clock::now();
-  PointOutcome o{p.index, p.id, PointOutcome::Status::ran, "", 0};
+  PointOutcome o{p.index, p.id, PointOutcome::Status::ran, "", 0, {}};
   const std::vector<std::string> overrides = p.overrides(s);
   const config::Case c = config::read_case_file(s.case_file, overrides);
   pipeline::RunOptions ro;
@@ -225,7 +225,7 @@ std::vector<std::size_t> points_to_run(const Study& s, const std::vector<Point>&
   std::vector<std::size_t> todo;
   for (const auto& p : points) {
     std::string why;
-    outcomes[p.index] = PointOutcome{p.index, p.id, PointOutcome::Status::reused, "", 0};
+    outcomes[p.index] = PointOutcome{p.index, p.id, PointOutcome::Status::reused, "", 0, {}};
     if (record_matches(record_path(dir, p), point_folder(dir, p), p.id, p.overrides(s), crc, &why)) continue;
     todo.push_back(p.index);
     if (why != "not finished" && message) message(fmt::format("sweep: {} runs again: {}", p.id, why));
@@ -236,7 +236,7 @@ std::vector<std::size_t> points_to_run(const Study& s, const std::vector<Point>&
 // One point, every error kept as its outcome; the progress line once it has ended.
 PointOutcome guarded_point(const Study& s, const Point& p, const std::string& dir, std::size_t total,
                            std::atomic<std::size_t>& ended, const std::function<void(const std::string&)>& message) {
-  PointOutcome o{p.index, p.id, PointOutcome::Status::failed, "", 0};
+  PointOutcome o{p.index, p.id, PointOutcome::Status::failed, "", 0, {}};
   try {
     o = run_point(s, p, dir);
   } catch (const std::exception& e) {
