@@ -217,6 +217,7 @@ void Reader::read_steps(const toml::table& t, const std::string& where, const Ke
   for (std::int64_t i = 0; i < *count; ++i) {
     const double f = static_cast<double>(i) / static_cast<double>(*count - 1);
     double x = spacing == "log" ? *a * std::pow(*b / *a, f) : *a + (*b - *a) * f;
+    x = std::stod(fmt::format("{:.15g}", x));  // 0.04, not 0.039999999999999994: the table reads as typed
     if (info.kind == KeyInfo::Kind::integer) x = std::round(x);
     const std::string lit = info.kind == KeyInfo::Kind::integer ? fmt::format("{}", static_cast<std::int64_t>(x))
                             : unit.empty()                      ? fmt::format("{}", x)
