@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "railnoise/analysis/analyze.hpp"
+#include "railnoise/analysis/compare.hpp"
 #include "railnoise/analysis/options.hpp"
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/core/error.hpp"
@@ -273,6 +274,64 @@ int cmd_cases() {
   return 0;
 }
 
+// ---- railnoise compare (issue 13, item 8) ----
+
+struct CompareArgs {
+  std::string measured, results, out, kind;
+  analysis::CompareOptions options;
+};
+
+void print_comparison(const analysis::Comparison& c) {
+  fmt::print("{} vs {} ({}): {} pair{}; differences measured - computed\n", c.measured_path, c.results_path,
+             analysis::compare_kind_name(c.kind), c.pairs.size(), c.pairs.size() == 1 ? "" : "s");
+  fmt::print("{:<28} {:<34} {:>6} {:>10} {:>9} {:>9} {:>10} {:>8}\n", "measured", "computed", "bands", "overall dB",
+             "mean dB", "rms dB", "lag s", "corr");
+  for (const auto& p : c.pairs) {
+    const std::string lag = p.time ? fmt::format("{:.6f}", p.time->lag_s) : "-";
+    const std::string corr = p.time ? fmt::format("{:.4f}", p.time->correlation) : "-";
+    const double overall = c.kind == analysis::CompareKind::passby ? p.overall_a_difference_db : p.overall_difference_db;
+    fmt::print("{:<28} {:<34} {:>6} {:>10.2f} {:>9.2f} {:>9.2f} {:>10} {:>8}\n", p.measured, p.computed, p.bands.size(),
+               overall, p.mean_difference_db, p.rms_difference_db, lag, corr);
+    if (c.kind == analysis::CompareKind::frf)
+      fmt::print("  peaks: {} measured, {} computed, {} matched within a third octave\n", p.measured_peaks,
+                 p.computed_peaks, p.peaks.size());
+  }
+  if (c.kind == analysis::CompareKind::passby) fmt::print("(overall dB: A-weighted band sums)\n");
+}
+
+int cmd_compare(CompareArgs args) {
+  if (!args.kind.empty()) {
+    args.options.kind = analysis::parse_compare_kind(args.kind);
+    if (!args.options.kind) throw_input_error("--kind", args.kind, "must be frf, axlebox, rail or passby");
+  }
+  const auto c = analysis::compare(args.measured, args.results, args.options);
+  const std::string dir = args.out.empty() ? analysis::default_compare_directory(args.measured) : args.out;
+  const auto files = analysis::write_comparison(dir, c);
+  for (const auto& n : c.notes) fmt::print(stderr, "railnoise: note: {}\n", n);
+  print_comparison(c);
+  fmt::print("results in {}/ ({})\n", dir, fmt::join(files, ", "));
+  return 0;
+}
+
+void add_compare_command(CLI::App& app, CompareArgs& a) {
+  auto* cmp = app.add_subcommand("compare", "compare measured data (FRF, axle-box or rail vibration, pass-by) with a "
+                                            "results folder of run or frf (docs/compare.md)");
+  cmp->add_option("measured", a.measured, "measured CSV or WAV file")->required();
+  cmp->add_option("results", a.results, "results folder of railnoise run (or of railnoise frf for an FRF)")->required();
+  cmp->add_option("--kind", a.kind, "frf|axlebox|rail|passby (default: told from the files)");
+  cmp->add_option("--column", a.options.columns, "measured column to compare (repeatable; WAV: ch1, ch2, ...)")->take_all();
+  cmp->add_option("--run-column", a.options.run_columns,
+                  "the run's column (time history), point (frf.csv) or receiver (sound.csv); one, or one per --column")
+      ->take_all();
+  cmp->add_option("--model", a.options.model, "passby: the sound model of sound.csv (default: the only one)");
+  cmp->add_option("--quantity", a.options.quantity,
+                  "measured quantity: acceleration|velocity|pressure, or inertance|mobility|receptance for an FRF");
+  cmp->add_option("--calibration", a.options.calibration, "multiplies the measured samples (WAV: units per full scale)");
+  cmp->add_option("--out", a.out, "output folder (default results/<measured stem>-compare)");
+}
+
+// ---- end of railnoise compare ----
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -312,6 +371,9 @@ int main(int argc, char** argv) {
   analyze->add_option("--calibration", an.options.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
   analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
 
+  CompareArgs compare_args;  // railnoise compare
+  add_compare_command(app, compare_args);
+
   auto* cases = app.add_subcommand("cases", "list the bundled cases");
   auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");
 
@@ -325,6 +387,7 @@ int main(int argc, char** argv) {
     if (*frf) return cmd_frf(case_arg, out, sets);
     if (*check) return cmd_check(case_arg, sets);
     if (*analyze) return cmd_analyze(an);
+    if (app.got_subcommand("compare")) return cmd_compare(compare_args);
     if (*cases) return cmd_cases();
     if (*fmt_cmd) {
       fmt::print("{}", config::case_format_reference());

@@ -95,7 +95,7 @@ void check_replaceable(const fs::path& target) {
     throw IoError(fmt::format("{}: exists and is not a folder: give another results folder", target.string()));
   if (fs::is_empty(target, ec)) return;
   for (const char* marker : {"summary.json", "case.resolved.toml", "frf_summary.json", "speed_study.json", "levels.csv",
-                             "study_status.json"})
+                             "study_status.json", "compare.json"})
     if (fs::exists(target / marker, ec)) return;
   throw IoError(fmt::format("{}: exists and does not look like a railnoise results folder (no summary.json or "
                             "case.resolved.toml); railnoise replaces its results folder as a whole, so give another "
