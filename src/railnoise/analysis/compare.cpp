@@ -83,7 +83,11 @@ std::optional<CompareKind> vibration_kind_from_names(const std::vector<std::stri
 CompareKind time_series_kind(const std::string& path, const CompareOptions& o) {
   std::vector<std::string> names = o.columns;
   const bool wav = is_wav(path);
-  if (names.empty()) names = read_time_series(path, o.calibration).names;
+  const TimeSeries s = read_time_series(path, o.calibration);
+  for (const auto& n : names)
+    if (std::find(s.names.begin(), s.names.end(), n) == s.names.end())
+      fail(path, fmt::format("unknown column; the signal columns are: {}", fmt::join(s.names, ", ")), "--column", n);
+  if (names.empty()) names = s.names;
   bool pressure = false, vibration = false;
   for (const auto& n : names) {
     auto q = !o.quantity.empty() ? parse_quantity(o.quantity) : (wav ? signal::Quantity::pressure : quantity_from_name(n));
