@@ -169,6 +169,11 @@ void compare_time_series(Comparison& c, const CompareOptions& o) {
   c.run_files = {"summary.json", run.file};
   using signal::Quantity;
   const auto names = measured_columns(ms, o, {Quantity::acceleration, Quantity::velocity}, c);
+  for (const auto& n : names)
+    if (*measured_quantity(ms, n, o) != *measured_quantity(ms, names.front(), o))
+      fail(ms.path, fmt::format("the columns {} ({}) and {} ({}) differ: compare one quantity and weighting at a time "
+                                "(--column)", names.front(), output::quantity_name(*measured_quantity(ms, names.front(), o)),
+                                n, output::quantity_name(*measured_quantity(ms, n, o))), "--column");
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto mi = static_cast<std::size_t>(std::find(ms.names.begin(), ms.names.end(), names[i]) - ms.names.begin());
     const Quantity q = *measured_quantity(ms, names[i], o);
