@@ -52,7 +52,7 @@ struct BandComparison {
 
 // FRF peaks (local maxima of 20 lg|H| standing kPeakProminenceDb above their surroundings) and
 // their match: the nearest computed peak within a third octave (|lg(f_c/f_m)| ≤ 0.1).
-inline constexpr double kPeakProminenceDb = 6.0;
+inline constexpr double kPeakProminenceDb = 3.0;
 struct PeakMatch {
   double measured_Hz = 0, computed_Hz = 0;
   double measured_db = 0, computed_db = 0;  // 20 lg|H| re 1 unit at the peaks
