@@ -274,6 +274,23 @@ int cmd_cases() {
   return 0;
 }
 
+// The analyze subcommand and its options (filled into an).
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& an) {
+  auto* analyze = app.add_subcommand("analyze", "band levels, overall and Fast levels, filtered signals of a measured "
+                                                "CSV (time column + signals) or WAV file");
+  analyze->add_option("input", an.input, "CSV or WAV file")->required();
+  analyze->add_option("--column", an.options.columns, "signal column to analyse (repeatable; WAV: ch1, ch2, ...)")->take_all();
+  analyze->add_option("--quantity", an.options.quantity, "acceleration|velocity|pressure|force (default: from the column names; WAV: pressure)");
+  analyze->add_option("--bands", an.options.bands, "third-octave|octave (default third-octave)");
+  analyze->add_option("--weighting", an.options.weighting, "A|C|Z for band, Leq and Fast levels (default Z)");
+  analyze->add_option("--method", an.options.method, "band levels by fft (default, as spectra.csv) or filter-bank");
+  analyze->add_option("--lowpass", an.options.lowpass, "write zero-phase low-pass filtered signals, e.g. \"2 kHz\"");
+  analyze->add_flag("--wavelet", an.options.wavelet, "write the Morlet wavelet power map");
+  analyze->add_option("--calibration", an.options.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
+  analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
+  return analyze;
+}
+
 // ---- railnoise compare (issue 13, item 8) ----
 
 struct CompareArgs {
@@ -358,21 +375,10 @@ int main(int argc, char** argv) {
   check->add_option("--set", sets, "override a key")->take_all();
 
   AnalyzeArgs an;
-  auto* analyze = app.add_subcommand("analyze", "band levels, overall and Fast levels, filtered signals of a measured "
-                                                "CSV (time column + signals) or WAV file");
-  analyze->add_option("input", an.input, "CSV or WAV file")->required();
-  analyze->add_option("--column", an.options.columns, "signal column to analyse (repeatable; WAV: ch1, ch2, ...)")->take_all();
-  analyze->add_option("--quantity", an.options.quantity, "acceleration|velocity|pressure|force (default: from the column names; WAV: pressure)");
-  analyze->add_option("--bands", an.options.bands, "third-octave|octave (default third-octave)");
-  analyze->add_option("--weighting", an.options.weighting, "A|C|Z for band, Leq and Fast levels (default Z)");
-  analyze->add_option("--method", an.options.method, "band levels by fft (default, as spectra.csv) or filter-bank");
-  analyze->add_option("--lowpass", an.options.lowpass, "write zero-phase low-pass filtered signals, e.g. \"2 kHz\"");
-  analyze->add_flag("--wavelet", an.options.wavelet, "write the Morlet wavelet power map");
-  analyze->add_option("--calibration", an.options.calibration, "multiplies the samples (WAV: Pa per full-scale unit)");
-  analyze->add_option("--out", an.out, "results folder (default results/<input stem>-analysis)");
+  auto* analyze = add_analyze_command(app, an);
 
-  CompareArgs compare_args;  // railnoise compare
-  add_compare_command(app, compare_args);
+  CompareArgs compare_args;
+  add_compare_command(app, compare_args);  // railnoise compare
 
   auto* cases = app.add_subcommand("cases", "list the bundled cases");
   auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");

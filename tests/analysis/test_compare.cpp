@@ -288,6 +288,12 @@ TEST(Compare, BadInputIsRefusedWithMessagesNamingTheProblem) {
   const fs::path neg = temp_dir("bad_neg") / "neg.csv";
   write_text(neg, "f_Hz,inertance_abs\n25,1\n26,-2\n");
   EXPECT_NE(err(neg.string(), frf.string(), {}).find("a magnitude must be >= 0"), std::string::npos);
+  EXPECT_NE(err(hf.string(), frf.string(), {.calibration = 2}).find("--calibration = 2: multiplies the samples of a record"),
+            std::string::npos);
+  EXPECT_NE(err(hf.string(), run.string(), {.kind = CompareKind::axlebox}).find("has a frequency or band column"),
+            std::string::npos);
+  EXPECT_NE(err(th, run.string(), {.columns = {"wheel_acceleration_m_per_s2[wheel1]"}, .model = "efficiency"})
+                .find("--model = efficiency: applies to a passby comparison only"), std::string::npos);
   const fs::path two = temp_dir("bad_two") / "x.csv";
   write_series(two, "t_s", 0, fs, {"accel_a", "velocity_b"}, {x, x});
   EXPECT_NE(err(two.string(), run.string(), {.kind = CompareKind::axlebox, .run_columns = {"wheel_acceleration_m_per_s2[wheel1]"}})

@@ -175,6 +175,9 @@ Comparison compare(const std::string& measured_path, const std::string& results_
   c.results_path = results_dir;
   c.calibration = o.calibration;
   c.kind = o.kind ? *o.kind : guess_kind(measured_path, results_dir, o);
+  if (!o.model.empty() && c.kind != CompareKind::passby)
+    fail(measured_path, fmt::format("applies to a passby comparison only (this one is {})", compare_kind_name(c.kind)),
+         "--model", o.model);
   switch (c.kind) {
     case CompareKind::frf: compare_frf(c, o); break;
     case CompareKind::axlebox:

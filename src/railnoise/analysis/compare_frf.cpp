@@ -8,6 +8,7 @@
 
 #include "railnoise/analysis/compare.hpp"
 #include "railnoise/analysis/compare_inputs.hpp"
+#include "railnoise/analysis/wav.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/signal/levels.hpp"
 
@@ -139,6 +140,11 @@ PairComparison compare_frf_pair(const MeasuredFrf& m, const RunFrfCurve& run, Co
 
 void compare_frf(Comparison& c, const CompareOptions& o) {
   c.measured_format = "CSV (FRF)";
+  if (looks_like_wav(c.measured_path))
+    fail(c.measured_path, "is a WAV record: an FRF comparison takes a CSV table of frequency and FRF", "--kind", "frf");
+  if (o.calibration != 1.0)
+    fail(c.measured_path, "multiplies the samples of a record; an FRF table is compared as given", "--calibration",
+         fmt::format("{:g}", o.calibration));
   const auto curves = read_run_frf(c.results_path);
   c.run_files.push_back("frf.csv");
   const MeasuredFrfs measured = read_measured_frf(c.measured_path, o.columns, o.quantity);

@@ -163,6 +163,11 @@ std::string only_candidate(const std::vector<std::string>& candidates, const Com
 }  // namespace
 
 void compare_time_series(Comparison& c, const CompareOptions& o) {
+  const bool wav = looks_like_wav(c.measured_path) || fs::path(c.measured_path).extension() == ".wav";
+  if (!wav && measured_layout(c.measured_path) != MeasuredLayout::time_series)
+    fail(c.measured_path, fmt::format("has a frequency or band column: a {} comparison takes a record (WAV, or CSV with "
+                                      "a time column); an FRF goes with --kind frf, a spectrum with --kind passby",
+                                      compare_kind_name(c.kind)), "--kind", compare_kind_name(c.kind));
   const TimeSeries ms = read_time_series(c.measured_path, o.calibration);
   c.measured_format = ms.format;
   const RunTimeHistory run = read_run_time_history(c.results_path);
@@ -280,6 +285,11 @@ void compare_passby(Comparison& c, const CompareOptions& o) {
   MeasuredSpectra measured;
   if (spectrum) {
     c.measured_format = "CSV (third-octave spectrum)";
+    if (o.calibration != 1.0)
+      fail(c.measured_path, "multiplies the samples of a record; a spectrum of levels is compared as given",
+           "--calibration", fmt::format("{:g}", o.calibration));
+    if (!o.quantity.empty() && o.quantity != "pressure")
+      fail(c.measured_path, "a pass-by spectrum is a sound pressure level", "--quantity", o.quantity);
     measured = read_measured_spectrum(c.measured_path, o.columns);
     if (!measured.left_out.empty()) c.notes.push_back(fmt::format("measured columns left out: {}", fmt::join(measured.left_out, ", ")));
   } else {
