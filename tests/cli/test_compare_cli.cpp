@@ -201,3 +201,23 @@ TEST(CompareCli, BadInputExitsWithTwoAndAnUnusableOutputFolderWithFour) {
   EXPECT_NE(r.output.find("does not look like a railnoise results folder"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(d / "mine" / "notes.txt"));
 }
+
+TEST(CompareCli, NpyTimeHistoryOfARunReadsAsItsCsv) {
+  // The same run written as time_history/*.npy (exact doubles) against its time_history.csv (ten
+  // significant digits): the measured column of the same name is taken; differences are round-off.
+  const fs::path d = scratch("npy");
+  const auto run = railnoise({"run", "cases/wheel_flat_150kmh.toml", "--set", "run.travel_distance=\"0.3 m\"", "--set",
+                              "run.max_frequency=\"3 kHz\"", "--set", "output.time_history_format=\"npy\"", "--out",
+                              (d / "run").string(), "--quiet"});
+  ASSERT_EQ(run.rc, 0) << run.output;
+  ASSERT_FALSE(fs::exists(d / "run" / "time_history.csv"));
+  const auto r = railnoise({"compare", (short_run() / "time_history.csv").string(), (d / "run").string(), "--column",
+                            "rail_velocity_m_per_s[wheel1]", "--out", (d / "out").string()});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const Csv s = load(d / "out" / "compare_summary.csv");
+  ASSERT_EQ(s.rows.size(), 1u);
+  EXPECT_EQ(s.rows[0][s.col("computed")], "rail_velocity_m_per_s[wheel1]");
+  EXPECT_EQ(s.num(0, "lag_samples"), 0.0);
+  EXPECT_NEAR(s.num(0, "correlation"), 1.0, 1e-6);
+  EXPECT_NEAR(s.num(0, "max_abs_band_difference_dB"), 0.0, 1e-4);
+}

@@ -65,7 +65,8 @@ namespace {
 std::optional<CompareKind> vibration_kind_from_names(const std::vector<std::string>& measured,
                                                      const std::vector<std::string>& run) {
   bool axle = false, rail = false;
-  for (const auto& n : measured) {
+  for (const auto& name : measured) {
+    const std::string n = name.substr(0, name.find('['));  // "rail_velocity_m_per_s[wheel1]": at wheel 1's contact
     axle = axle || has(n, "axle") || has(n, "wheel");
     rail = rail || has(n, "rail");
   }

@@ -183,7 +183,11 @@ void compare_time_series(Comparison& c, const CompareOptions& o) {
     const auto mi = static_cast<std::size_t>(std::find(ms.names.begin(), ms.names.end(), names[i]) - ms.names.begin());
     const Quantity q = *measured_quantity(ms, names[i], o);
     const auto candidates = run_candidates(run.series, c.kind, q);
-    const auto pairs = pair_up(names, o.run_columns, o.run_columns.empty() ? only_candidate(candidates, c, run.file) : "");
+    // Without --run-column: the run column of the same name, else the only candidate.
+    const bool same_name = std::find(candidates.begin(), candidates.end(), names[i]) != candidates.end();
+    const std::string auto_run =
+        !o.run_columns.empty() ? "" : same_name ? names[i] : only_candidate(candidates, c, run.file);
+    const auto pairs = pair_up(names, o.run_columns, auto_run);
     const std::size_t ri = run_column_index(run, pairs[i].second, candidates, c.results_path);
     c.pairs.push_back(compare_record_pair(c, ms, mi, q, run, ri));
   }
