@@ -122,6 +122,9 @@ PairComparison compare_frf_pair(const MeasuredFrf& m, const RunFrfCurve& run, Co
     p.measured_abs.push_back(m.abs[i]);
     p.computed_abs.push_back(interpolate(run, m.quantity, m.f_Hz[i]));
   }
+  if (p.f_Hz.size() < m.f_Hz.size() && p.f_Hz.size() >= 2)
+    c.notes.push_back(fmt::format("{}: {} measured frequencies outside the computed range {:g} .. {:g} Hz left out",
+                                  m.column, m.f_Hz.size() - p.f_Hz.size(), run.f_Hz.front(), run.f_Hz.back()));
   if (p.f_Hz.size() < 2)
     fail(c.measured_path, fmt::format("no overlap in frequency with {}/frf.csv: measured {:g} .. {:g} Hz, computed {:g} .. "
                                       "{:g} Hz (at least two measured frequencies must lie in the computed range)",

@@ -140,7 +140,7 @@ std::vector<double> read_npy(const std::string& path) {
   if (shape == std::string::npos) bad("no shape");
   const std::size_t count = std::strtoull(header.c_str() + shape + 10, nullptr, 10);
   if (header.find(",)", shape) == std::string::npos) bad("not one-dimensional");
-  if (bytes.size() - data != 8 * count) bad(fmt::format("{} values announced, {} bytes of data", count, bytes.size() - data));
+  if (count > (bytes.size() - data) / 8 || bytes.size() - data != 8 * count) bad(fmt::format("{} values announced, {} bytes of data", count, bytes.size() - data));
   static_assert(std::endian::native == std::endian::little, "the .npy reader assumes a little-endian machine");
   std::vector<double> out(count);
   std::memcpy(out.data(), bytes.data() + data, 8 * count);

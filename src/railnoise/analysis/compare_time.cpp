@@ -228,9 +228,13 @@ PairComparison compare_spectra(Comparison& c, const MeasuredSpectrum& m, const R
   p.reference = "20e-6_Pa";
   p.weighting = m.a_weighted ? "A" : "Z";
   std::vector<double> am, ac;
+  std::vector<std::string> unmatched;
   for (std::size_t i = 0; i < m.band_index.size(); ++i) {
     const auto it = std::find(s.band_index.begin(), s.band_index.end(), m.band_index[i]);
-    if (it == s.band_index.end()) continue;
+    if (it == s.band_index.end()) {
+      unmatched.push_back(signal::make_band(signal::BandKind::third_octave, m.band_index[i]).label);
+      continue;
+    }
     const signal::Band band = signal::make_band(signal::BandKind::third_octave, m.band_index[i]);
     const double a = signal::weighting_db(signal::Weighting::A, band.centre);  // IEC 61672-1 at the exact centre
     const double computed_z = s.lp_db[static_cast<std::size_t>(it - s.band_index.begin())];
@@ -245,6 +249,8 @@ PairComparison compare_spectra(Comparison& c, const MeasuredSpectrum& m, const R
                                       signal::make_band(signal::BandKind::third_octave, s.band_index.front()).label,
                                       signal::make_band(signal::BandKind::third_octave, s.band_index.back()).label),
          m.column);
+  if (!unmatched.empty())
+    c.notes.push_back(fmt::format("{}: measured bands not in sound.csv left out: {} Hz", m.column, fmt::join(unmatched, ", ")));
   summarise_bands(p);
   p.overall_a_measured_db = signal::add_levels(am);
   p.overall_a_computed_db = signal::add_levels(ac);
