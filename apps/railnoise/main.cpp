@@ -294,7 +294,7 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& an) {
 // ---- railnoise compare (issue 13, item 8) ----
 
 struct CompareArgs {
-  std::string measured, results, out, kind;
+  std::string measured, results, out, kind, lowpass;
   analysis::CompareOptions options;
 };
 
@@ -321,6 +321,7 @@ int cmd_compare(CompareArgs args) {
     args.options.kind = analysis::parse_compare_kind(args.kind);
     if (!args.options.kind) throw_input_error("--kind", args.kind, "must be frf, axlebox, rail or passby");
   }
+  if (!args.lowpass.empty()) args.options.lowpass_Hz = analysis::parse_lowpass(args.lowpass);
   const auto c = analysis::compare(args.measured, args.results, args.options);
   const std::string dir = args.out.empty() ? analysis::default_compare_directory(args.measured) : args.out;
   const auto files = analysis::write_comparison(dir, c);
@@ -344,6 +345,7 @@ void add_compare_command(CLI::App& app, CompareArgs& a) {
   cmp->add_option("--quantity", a.options.quantity,
                   "measured quantity: acceleration|velocity|pressure, or inertance|mobility|receptance for an FRF");
   cmp->add_option("--calibration", a.options.calibration, "multiplies the measured samples (WAV: units per full scale)");
+  cmp->add_option("--lowpass", a.lowpass, "axlebox, rail: low-pass both records for alignment and correlation, e.g. \"2 kHz\"");
   cmp->add_option("--out", a.out, "output folder (default results/<measured stem>-compare)");
 }
 

@@ -145,6 +145,17 @@ TEST(Compare, KnownDelayAndGainAtAnotherSamplingRateAreRecovered) {
   EXPECT_EQ(checked, 23);
   EXPECT_NEAR(p.overall_difference_db, expected_db, 0.01);
   EXPECT_NEAR(p.time->measured_leq_db - p.time->computed_leq_db, expected_db, 0.01);
+  // Low-passed at 1 kHz (as seed 000 compares at 2 kHz): the residual fractional lag of 0.12
+  // sample costs less correlation, r ≥ cos(2π · 1 kHz · 0.12 / 25.6 kHz) = 0.9996 for the tones
+  // left; the band levels are those of the unfiltered records.
+  const Comparison lp = compare(m.string(), run.string(), {.lowpass_Hz = 1000});
+  ASSERT_TRUE(lp.pairs[0].time);
+  EXPECT_EQ(lp.pairs[0].time->lag_samples, p.time->lag_samples);
+  EXPECT_GT(lp.pairs[0].time->correlation, 0.999);
+  EXPECT_GT(lp.pairs[0].time->correlation, p.time->correlation);
+  ASSERT_EQ(lp.pairs[0].bands.size(), p.bands.size());
+  for (std::size_t b = 0; b < p.bands.size(); ++b) EXPECT_EQ(lp.pairs[0].bands[b].difference_db, p.bands[b].difference_db);
+  EXPECT_NE(compare_time_csv(lp).find("# both low-passed at 1000 Hz"), std::string::npos);
 }
 
 namespace {
@@ -292,6 +303,10 @@ TEST(Compare, BadInputIsRefusedWithMessagesNamingTheProblem) {
             std::string::npos);
   EXPECT_NE(err(hf.string(), run.string(), {.kind = CompareKind::axlebox}).find("has a frequency or band column"),
             std::string::npos);
+  EXPECT_NE(err(hf.string(), frf.string(), {.lowpass_Hz = 2000}).find("--lowpass = 2000 Hz: applies to time histories"),
+            std::string::npos);
+  EXPECT_NE(err(th, run.string(), {.columns = {"wheel_acceleration_m_per_s2[wheel1]"}, .lowpass_Hz = 10000})
+                .find("--lowpass = 10000 Hz: must be below half the common sampling rate, 10000 Hz"), std::string::npos);
   EXPECT_NE(err(th, run.string(), {.columns = {"wheel_acceleration_m_per_s2[wheel1]"}, .model = "efficiency"})
                 .find("--model = efficiency: applies to a passby comparison only"), std::string::npos);
   const fs::path two = temp_dir("bad_two") / "x.csv";

@@ -12,6 +12,7 @@
 
 #include "railnoise/analysis/compare_inputs.hpp"
 #include "railnoise/analysis/wav.hpp"
+#include "railnoise/config/units.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/signal/correlation.hpp"
@@ -176,6 +177,9 @@ Comparison compare(const std::string& measured_path, const std::string& results_
   c.results_path = results_dir;
   c.calibration = o.calibration;
   c.kind = o.kind ? *o.kind : guess_kind(measured_path, results_dir, o);
+  if (o.lowpass_Hz > 0 && c.kind != CompareKind::axlebox && c.kind != CompareKind::rail)
+    fail(measured_path, fmt::format("applies to time histories (axlebox, rail) only (this comparison is {})",
+                                    compare_kind_name(c.kind)), "--lowpass", fmt::format("{:g} Hz", o.lowpass_Hz));
   if (!o.model.empty() && c.kind != CompareKind::passby)
     fail(measured_path, fmt::format("applies to a passby comparison only (this one is {})", compare_kind_name(c.kind)),
          "--model", o.model);
@@ -192,6 +196,14 @@ Comparison compare(const std::string& measured_path, const std::string& results_
                                       c.pairs.front().unit, c.pairs.front().weighting, p.measured, p.unit, p.weighting),
            "--column");
   return c;
+}
+
+double parse_lowpass(const std::string& text) {
+  std::string err;
+  const auto f = units::parse_as(text, units::kFrequency, &err);
+  if (!f) throw_input_error("--lowpass", text, err);
+  if (!(*f > 0)) throw_input_error("--lowpass", text, "must be > 0 Hz");
+  return *f;
 }
 
 std::string default_compare_directory(const std::string& measured_path) {

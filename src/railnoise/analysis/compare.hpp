@@ -42,7 +42,13 @@ struct CompareOptions {
                                          // inertance|mobility|receptance (frf); "": from the names
   std::string model;                     // passby: the sound model of sound.csv; "": the only one
   double calibration = 1.0;              // multiplies the measured samples (WAV: units per full scale)
+  double lowpass_Hz = 0;                 // axlebox, rail: zero-phase Butterworth low-pass (order 4 per
+                                         // pass) of both records before alignment and correlation, as
+                                         // seed 000's 2 kHz comparison; the bands are unfiltered; 0: none
 };
+
+// "--lowpass" as text with a unit ("2 kHz"); InputError naming the option otherwise.
+double parse_lowpass(const std::string& text);
 
 struct BandComparison {
   signal::Band band;
@@ -63,10 +69,11 @@ struct TimeAlignment {
   std::string resampled;        // "measured", "computed" or "none"
   long lag_samples = 0;
   double lag_s = 0;             // measured time − run time of the aligned samples
-  double correlation = 0;       // Pearson, over the overlap
+  double correlation = 0;       // Pearson, over the overlap (of the low-passed records with --lowpass)
+  double lowpass_Hz = 0;        // 0: none
   double overlap_s = 0;
   double measured_leq_db = 0, computed_leq_db = 0;  // over the overlap, broadband
-  std::vector<double> t_s, measured, computed;      // the overlap, on the run's clock
+  std::vector<double> t_s, measured, computed;      // the overlap, on the run's clock (low-passed)
 };
 
 struct PairComparison {

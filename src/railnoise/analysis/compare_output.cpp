@@ -72,7 +72,7 @@ std::string summary_header(const Comparison& c) {
   if (c.kind == CompareKind::frf) h += ",f_min_Hz,f_max_Hz,measured_peaks,computed_peaks,matched_peaks";
   else if (c.kind == CompareKind::passby) h += ",overall_A_measured_dBA_re_20e-6_Pa,overall_A_computed_dBA_re_20e-6_Pa,overall_A_difference_dB";
   else
-    h += fmt::format(",sampling_rate_Hz,resampled,lag_samples,lag_s,correlation,overlap_s,leq_measured_dB_re_{0},"
+    h += fmt::format(",sampling_rate_Hz,resampled,lowpass_Hz,lag_samples,lag_s,correlation,overlap_s,leq_measured_dB_re_{0},"
                      "leq_computed_dB_re_{0},leq_difference_dB", first(c) ? first(c)->reference : "");
   return h + '\n';
 }
@@ -88,7 +88,8 @@ std::string summary_row(const Comparison& c, std::size_t i) {
   else if (c.kind == CompareKind::passby)
     r += fmt::format(",{},{},{}", db(p.overall_a_measured_db), db(p.overall_a_computed_db), db(p.overall_a_difference_db));
   else if (p.time)
-    r += fmt::format(",{},{},{},{},{:.6f},{},{},{},{}", num(p.time->sampling_rate_Hz), p.time->resampled, p.time->lag_samples,
+    r += fmt::format(",{},{},{},{},{},{:.6f},{},{},{},{}", num(p.time->sampling_rate_Hz), p.time->resampled,
+                     num(p.time->lowpass_Hz), p.time->lag_samples,
                      num(p.time->lag_s), p.time->correlation, num(p.time->overlap_s), db(p.time->measured_leq_db),
                      db(p.time->computed_leq_db), db(p.time->measured_leq_db - p.time->computed_leq_db));
   return r + '\n';
@@ -131,8 +132,12 @@ std::string compare_frf_csv(const Comparison& c) {
 }
 
 std::string compare_time_csv(const Comparison& c) {
+  const double lp = c.pairs.empty() || !c.pairs[0].time ? 0.0 : c.pairs[0].time->lowpass_Hz;
   std::string out = title(c, "aligned time histories at the common rate, on the run's clock (t_s of the run; the "
                              "measured sample shown is the one at t_s + lag_s)");
+  if (lp > 0)
+    out += fmt::format("# both low-passed at {:g} Hz: zero-phase Butterworth, order 4 per pass (-6.02 dB at the "
+                       "cut-off), as used for the alignment and the correlation\n", lp);
   fmt::format_to(std::back_inserter(out), "pair,measured,computed,t_s,measured_{0},computed_{0}\n", unit_of(c));
   for (std::size_t i = 0; i < c.pairs.size(); ++i) {
     const auto& t = c.pairs[i].time;
@@ -171,6 +176,7 @@ json pair_json(const Comparison& c, const PairComparison& p) {
             {"rms_band_difference_dB", json_num(p.rms_difference_db)}, {"max_abs_band_difference_dB", json_num(p.max_abs_difference_db)}};
   if (p.time)
     j["time"] = {{"sampling_rate_Hz", p.time->sampling_rate_Hz}, {"resampled", p.time->resampled},
+                 {"lowpass_Hz", p.time->lowpass_Hz > 0 ? json(p.time->lowpass_Hz) : json(nullptr)},
                  {"lag_samples", p.time->lag_samples}, {"lag_s", p.time->lag_s}, {"correlation", p.time->correlation},
                  {"overlap_s", p.time->overlap_s}, {"leq_measured_dB", json_num(p.time->measured_leq_db)},
                  {"leq_computed_dB", json_num(p.time->computed_leq_db)},

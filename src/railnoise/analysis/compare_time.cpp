@@ -13,6 +13,7 @@
 #include "railnoise/core/error.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/signal/correlation.hpp"
+#include "railnoise/signal/filters.hpp"
 #include "railnoise/signal/levels.hpp"
 #include "railnoise/signal/weighting.hpp"
 
@@ -109,8 +110,17 @@ CommonRate common_rate(const std::vector<double>& m, double fs_m, const std::vec
 }
 
 // Aligns the pair and fills the band comparison over the aligned overlap.
+// With --lowpass: both records low-passed (zero phase) for alignment and correlation.
+std::pair<std::vector<double>, std::vector<double>> lowpassed(const CommonRate& cr, double lowpass_Hz, const std::string& path) {
+  if (!(lowpass_Hz > 0)) return {cr.measured, cr.computed};
+  if (!(lowpass_Hz < 0.5 * cr.fs))
+    fail(path, fmt::format("must be below half the common sampling rate, {:g} Hz", 0.5 * cr.fs), "--lowpass",
+         fmt::format("{:g} Hz", lowpass_Hz));
+  return {signal::lowpass_zero_phase(cr.measured, cr.fs, lowpass_Hz, 4), signal::lowpass_zero_phase(cr.computed, cr.fs, lowpass_Hz, 4)};
+}
+
 PairComparison compare_record_pair(Comparison& c, const TimeSeries& ms, std::size_t mi, signal::Quantity q,
-                                   const RunTimeHistory& run, std::size_t ri) {
+                                   const RunTimeHistory& run, std::size_t ri, double lowpass_Hz) {
   PairComparison p;
   p.measured = ms.names[mi];
   p.computed = run.series.names[ri];
@@ -120,23 +130,27 @@ PairComparison compare_record_pair(Comparison& c, const TimeSeries& ms, std::siz
   p.reference = output::reference_label(q, refs.of(q));
   if (ms.samples() < 2) fail(ms.path, "a record needs at least two samples", p.measured);
   const CommonRate cr = common_rate(ms.columns[mi], ms.sampling_rate, run.series.columns[ri], run.series.sampling_rate);
-  const signal::Alignment al = signal::align_by_cross_correlation(cr.measured, cr.computed);
+  const auto [lm, lc] = lowpassed(cr, lowpass_Hz, ms.path);
+  const signal::Alignment al = signal::align_by_cross_correlation(lm, lc);
   TimeAlignment t;
+  t.lowpass_Hz = lowpass_Hz;
   t.sampling_rate_Hz = cr.fs;
   t.resampled = cr.resampled;
   t.lag_samples = al.lag_samples;
   t.lag_s = ms.t0 - run.series.t0 + static_cast<double>(al.lag_samples) / cr.fs;
   t.correlation = al.correlation;
   t.overlap_s = static_cast<double>(al.length) / cr.fs;
-  t.measured.assign(cr.measured.begin() + static_cast<long>(al.a_start), cr.measured.begin() + static_cast<long>(al.a_start + al.length));
-  t.computed.assign(cr.computed.begin() + static_cast<long>(al.b_start), cr.computed.begin() + static_cast<long>(al.b_start + al.length));
+  const auto a0 = cr.measured.begin() + static_cast<long>(al.a_start), b0 = cr.computed.begin() + static_cast<long>(al.b_start);
+  const std::vector<double> m_seg(a0, a0 + static_cast<long>(al.length)), c_seg(b0, b0 + static_cast<long>(al.length));
+  t.measured.assign(lm.begin() + static_cast<long>(al.a_start), lm.begin() + static_cast<long>(al.a_start + al.length));
+  t.computed.assign(lc.begin() + static_cast<long>(al.b_start), lc.begin() + static_cast<long>(al.b_start + al.length));
   for (std::size_t n = 0; n < al.length; ++n) t.t_s.push_back(run.series.t0 + static_cast<double>(al.b_start + n) / cr.fs);
-  t.measured_leq_db = signal::level_db(signal::mean_square(t.measured), refs.of(q));
-  t.computed_leq_db = signal::level_db(signal::mean_square(t.computed), refs.of(q));
+  t.measured_leq_db = signal::level_db(signal::mean_square(m_seg), refs.of(q));
+  t.computed_leq_db = signal::level_db(signal::mean_square(c_seg), refs.of(q));
   output::BandTableOptions bo;
   bo.f_hi = std::min(run.max_frequency_Hz, 0.5 * cr.fs);
   bo.f_hi_source = run.max_frequency_Hz <= 0.5 * cr.fs ? "run.max_frequency" : "fs/2 of the common rate";
-  const output::BandTable table = output::compute_band_table({{p.measured, q, t.measured}, {p.computed, q, t.computed}}, cr.fs, bo);
+  const output::BandTable table = output::compute_band_table({{p.measured, q, m_seg}, {p.computed, q, c_seg}}, cr.fs, bo);
   if (table.bands.bands.empty())
     fail(ms.path, fmt::format("no third-octave band fits the aligned overlap of {:.4g} s at {:.6g} Hz: the bands run from "
                               "2/T = {:.4g} Hz to min(fs/2, run.max_frequency) = {:.4g} Hz (a longer record or a higher "
@@ -189,7 +203,7 @@ void compare_time_series(Comparison& c, const CompareOptions& o) {
         !o.run_columns.empty() ? "" : same_name ? names[i] : only_candidate(candidates, c, run.file);
     const auto pairs = pair_up(names, o.run_columns, auto_run);
     const std::size_t ri = run_column_index(run, pairs[i].second, candidates, c.results_path);
-    c.pairs.push_back(compare_record_pair(c, ms, mi, q, run, ri));
+    c.pairs.push_back(compare_record_pair(c, ms, mi, q, run, ri, o.lowpass_Hz));
   }
 }
 
