@@ -158,6 +158,31 @@ TEST(Compare, KnownDelayAndGainAtAnotherSamplingRateAreRecovered) {
   EXPECT_NE(compare_time_csv(lp).find("# both low-passed at 1000 Hz"), std::string::npos);
 }
 
+TEST(Compare, CalibratedAccelerometerWavAgainstTheWheel) {
+  // A float WAV in full-scale units, 200 m/s² per full scale, at 25.6 kHz; the run at 51.2 kHz.
+  const double fs_run = 51200, fs_m = 25600, gain = 0.5, cal = 200;
+  const fs::path run = write_run_folder("wav_aba", fs_run, 10000, {"wheel_acceleration_m_per_s2[wheel1]"},
+                                        {sample_burst(fs_run, 25600, 0.2)});
+  auto x = sample_burst(fs_m, 12800, 0.25, gain / cal);
+  const fs::path wav = temp_dir("wav_aba_measured") / "aba.wav";
+  write_wav(wav.string(), fs_m, {x}, 32, true);
+  const std::string err = input_error_text([&] { compare(wav.string(), run.string(), {.quantity = "acceleration"}); });
+  EXPECT_NE(err.find("cannot tell what this record is (columns: ch1): give --kind axlebox, rail or passby"),
+            std::string::npos) << err;
+  const Comparison c = compare(wav.string(), run.string(),
+                               {.kind = CompareKind::axlebox, .quantity = "acceleration", .calibration = cal});
+  ASSERT_EQ(c.pairs.size(), 1u);
+  const auto& p = c.pairs[0];
+  EXPECT_EQ(p.measured, "ch1");
+  EXPECT_EQ(c.measured_format, "WAV, 32-bit float");
+  ASSERT_TRUE(p.time);
+  EXPECT_EQ(p.time->resampled, "computed");
+  EXPECT_NEAR(p.time->lag_s, 0.05, 1.0 / fs_m);
+  EXPECT_GT(p.time->correlation, 0.999);
+  for (const auto& b : p.bands)
+    if (b.band.centre > 45 && b.band.centre < 9000) EXPECT_NEAR(b.difference_db, 20 * std::log10(gain), 0.01) << b.band.label;
+}
+
 namespace {
 
 // Receptance of a single-DOF oscillator (mass m, stiffness k, damping ratio zeta): 1/(k - m w² + i c w).
