@@ -29,7 +29,7 @@ Solution = _core.Solution
 VibrationField = _core.VibrationField
 
 __all__ = ["Case", "load_case", "cases", "check", "build", "solve", "vibration_field", "sound", "run",
-           "RunResult", "Sound", "speed_study", "SpeedStudy", "frf", "analyze", "InputError", "ResourceError", "NumericalError", "IoError",
+           "RunResult", "Sound", "speed_study", "SpeedStudy", "frf", "analyze", "compare", "InputError", "ResourceError", "NumericalError", "IoError",
            "Diagnostic", "Model", "Solution", "VibrationField", "case_format"]
 
 
@@ -335,3 +335,17 @@ def analyze(path, weighting="Z", columns=None, quantity=None, bands="third-octav
     o.wavelet = wavelet
     o.calibration = calibration
     return _core.analyze(os.fspath(path), o)
+
+
+def compare(measured, results, kind=None, columns=None, run_columns=None, model=None, quantity=None, calibration=1.0,
+            lowpass=None):
+    """Measured data (CSV, WAV) against a results folder, as `railnoise compare` (docs/compare.md)."""
+    o = _core.CompareOptions()
+    o.kind = kind or ""
+    o.columns = [columns] if isinstance(columns, str) else list(columns or [])
+    o.run_columns = [run_columns] if isinstance(run_columns, str) else list(run_columns or [])
+    o.model = model or ""
+    o.quantity = quantity or ""
+    o.calibration = calibration
+    o.lowpass = lowpass or ""
+    return _core.compare(os.fspath(measured), os.fspath(results), o)

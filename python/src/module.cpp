@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "railnoise/analysis/analyze.hpp"
+#include "railnoise/analysis/compare.hpp"
 #include "railnoise/analysis/options.hpp"
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/core/error.hpp"
@@ -573,6 +574,63 @@ void bind_analysis(py::module_& m) {
       .def_readwrite("calibration", &analysis::AnalyzeTextOptions::calibration);
 }
 
+// railnoise compare: the options as keywords (kind and lowpass as text), the comparison with its
+// summary (compare.json's content) and its files.
+struct CompareKeywords {
+  std::string kind, model, quantity, lowpass;
+  std::vector<std::string> columns, run_columns;
+  double calibration = 1.0;
+};
+
+analysis::Comparison compare_with_keywords(const std::string& measured, const std::string& results, const CompareKeywords& k) {
+  analysis::CompareOptions o;
+  if (!k.kind.empty()) {
+    o.kind = analysis::parse_compare_kind(k.kind);
+    if (!o.kind) throw_input_error("kind", k.kind, "must be frf, axlebox, rail or passby");
+  }
+  o.columns = k.columns;
+  o.run_columns = k.run_columns;
+  o.model = k.model;
+  o.quantity = k.quantity;
+  o.calibration = k.calibration;
+  try {
+    if (!k.lowpass.empty()) o.lowpass_Hz = analysis::parse_lowpass(k.lowpass);
+    return analysis::compare(measured, results, o);
+  } catch (const InputError& e) {
+    auto ds = python_keys(e);
+    for (auto& d : ds)
+      if (d.key == "run-column") d.key = "run_columns";
+    throw InputError(ds);
+  }
+}
+
+void bind_compare(py::module_& m) {
+  using C = analysis::Comparison;
+  py::class_<C, std::shared_ptr<C>>(m, "Comparison", "measured data against a results folder (railnoise compare)")
+      .def_property_readonly("summary", [](const C& c) { return json_to_python(analysis::compare_json(c, {}).dump()); })
+      .def_property_readonly("notes", [](const C& c) { return c.notes; })
+      .def("write", [](const C& c, const std::string& dir) { return analysis::write_comparison(dir, c); })
+      .def("__repr__", [](const C& c) {
+        return fmt::format("<railnoise.Comparison {} vs {} ({}): {} pairs>", c.measured_path, c.results_path,
+                           analysis::compare_kind_name(c.kind), c.pairs.size());
+      });
+  py::class_<CompareKeywords>(m, "CompareOptions")
+      .def(py::init<>())
+      .def_readwrite("kind", &CompareKeywords::kind)
+      .def_readwrite("columns", &CompareKeywords::columns)
+      .def_readwrite("run_columns", &CompareKeywords::run_columns)
+      .def_readwrite("model", &CompareKeywords::model)
+      .def_readwrite("quantity", &CompareKeywords::quantity)
+      .def_readwrite("calibration", &CompareKeywords::calibration)
+      .def_readwrite("lowpass", &CompareKeywords::lowpass);
+  m.def(
+      "compare",
+      [](const std::string& measured, const std::string& results, const CompareKeywords& k) {
+        return std::make_shared<C>(compare_with_keywords(measured, results, k));
+      },
+      py::arg("measured"), py::arg("results"), py::arg("options"), py::call_guard<py::gil_scoped_release>());
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_railnoise, m) {
@@ -590,4 +648,5 @@ PYBIND11_MODULE(_railnoise, m) {
   bind_frf(m);
   bind_study(m);
   bind_analysis(m);
+  bind_compare(m);
 }
