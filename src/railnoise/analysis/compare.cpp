@@ -83,6 +83,9 @@ std::optional<CompareKind> vibration_kind_from_names(const std::vector<std::stri
 
 // The kind of a measured time series: pressure → pass-by, else axle-box or rail by the names.
 CompareKind time_series_kind(const std::string& path, const CompareOptions& o) {
+  if (!o.quantity.empty() && !parse_quantity(o.quantity))
+    fail(path, "a record is of acceleration, velocity or pressure (inertance, mobility and receptance are FRFs: a CSV "
+               "with a frequency column)", "--quantity", o.quantity);
   std::vector<std::string> names = o.columns;
   const bool wav = is_wav(path);
   const TimeSeries s = read_time_series(path, o.calibration);

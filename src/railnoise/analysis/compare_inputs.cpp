@@ -219,9 +219,14 @@ std::vector<RunFrfCurve> read_run_frf(const std::string& dir) {
     const std::string& name = t.rows[r][point];
     auto it = std::find_if(curves.begin(), curves.end(), [&](const auto& c) { return c.point == name; });
     if (it == curves.end()) it = curves.insert(curves.end(), RunFrfCurve{name, {}, {}});
-    it->f_Hz.push_back(t.number(r, f));
+    const double fr = t.number(r, f);
+    if (!it->f_Hz.empty() && !(fr > it->f_Hz.back()))
+      fail(path, fmt::format("data row {}: the frequencies of point {} must increase", r + 1, name), "f_Hz", t.rows[r][f]);
+    it->f_Hz.push_back(fr);
     it->receptance_abs.push_back(t.number(r, abs));
   }
+  for (const auto& c : curves)
+    if (c.f_Hz.size() < 2) fail(path, fmt::format("point {} has fewer than two frequencies", c.point), "point", c.point);
   return curves;
 }
 
