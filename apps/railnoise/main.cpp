@@ -132,6 +132,19 @@ void print_levels(const acoustics::SoundResult& sound) {
                std::isfinite(rs.LAFmax_dB) ? fmt::format(", L_AFmax {:.1f} dB(A)", rs.LAFmax_dB) : std::string());
 }
 
+void print_passby(const acoustics::TrainPassby& p) {
+  for (const auto& r : p.receivers)
+    fmt::print("{} (train pass-by, {} axles, T_p {:.3f} s): L_pAeq,Tp {:.1f} dB(A), TEL {:.1f} dB(A), L_AE {:.1f} dB(A), "
+               "L_pAFmax {:.1f} dB(A)\n",
+               r.receiver.name, p.axles.size(), p.Tp_s, r.LpAeq_Tp_dB, r.TEL_dB, r.LAE_dB, r.LpAFmax_dB);
+}
+
+void print_without_flats(const acoustics::SoundResult& without) {
+  for (const auto& rs : without.receivers)
+    fmt::print("{} ({}), without the flats (roughness kept): L_Aeq {:.1f} dB(A)\n", rs.receiver.name, rs.model,
+               rs.LAeq_dB);
+}
+
 int cmd_run(const std::string& case_arg, const std::string& out, const std::vector<std::string>& sets, bool quiet) {
   const config::Case c = load_case(case_arg, sets);
   if (!c.run.speeds_m_per_s.empty()) return cmd_speed_study(c, out, quiet);
@@ -140,9 +153,12 @@ int cmd_run(const std::string& case_arg, const std::string& out, const std::vect
   double sim_time = 0;
   const auto r = pipeline::run(c, run_progress(quiet, sim_time));
   if (r.sound) print_warnings(r.sound->warnings);
+  if (r.passby) print_warnings(r.passby->warnings);
   const std::string dir = pipeline::results_directory(r.resolved(), out);
   const auto files = pipeline::write(r, dir);
   if (r.sound) print_levels(*r.sound);
+  if (r.sound_without_defects) print_without_flats(*r.sound_without_defects);
+  if (r.passby) print_passby(*r.passby);
   if (r.solution.frequency) {
     fmt::print("frequency-domain model ({}); results in {}/ ({})\n", r.solution.frequency_rail_model, dir,
                fmt::join(files, ", "));

@@ -44,4 +44,19 @@ struct SoundOptions {
   bool compare_without_flats = false;  // run again without the wheel flats: sound_comparison.csv
 };
 
+// A train of identical cars passing the receivers (issue 13): the axles, their wheel states and
+// phases. Defaults: a four-axle bogie freight wagon of the Sgns type on Y25 bogies (length over
+// buffers 19.74 m, bogie centres 14.2 m, wheelbase 1.8 m: typical published values, not checked
+// against a datasheet here), matching seed 001's 80 t wagon of 8 wheels.
+struct TrainOptions {
+  bool enabled = false;           // assemble the train pass-by (needs sound.enabled, the time domain)
+  int cars = 1;
+  double car_length_m = 19.74;    // over buffers: the train length is cars * car_length
+  double bogie_spacing_m = 14.2;  // bogie centres of one car
+  double axle_spacing_m = 1.8;    // wheelbase of a bogie
+  int axles_per_bogie = 2;
+  std::vector<int> flat_axles{1};       // 1-based axles (from the front) that carry vehicle.flats
+  std::string flat_phases = "spread";   // spread | aligned: each wheel's revolution phase
+};
+
 }  // namespace railnoise::acoustics

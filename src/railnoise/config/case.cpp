@@ -331,6 +331,28 @@ void visit(FieldVisitor& v, SoundOptions& o) {
             "run the case a second time without its wheel flats and write sound_comparison.csv (seed 001 Figs. 10-13)");
 }
 
+void visit(FieldVisitor& v, TrainOptions& o) {
+  v.boolean("enabled", o.enabled,
+            "assemble the pass-by of this train from one simulated wheel revolution per wheel state (with the "
+            "flats, without them): L_pAeq,Tp, TEL, L_AE, L_pAFmax, their spectra and the level history at every "
+            "receiver (passby.csv, passby_spectra.csv, passby_history.csv; docs/models.md). Needs sound.enabled, "
+            "run.domain = \"time\" and vehicle.model = \"wheel\"");
+  v.integer("cars", o.cars, in_range(1, 100), "number of identical cars");
+  v.quantity("car_length", o.car_length_m, kLength, positive(),
+             "car length over buffers; the train length cars * car_length gives T_p = length / speed (ISO 3095)");
+  v.quantity("bogie_spacing", o.bogie_spacing_m, kLength, positive(),
+             "distance between the bogie centres of a car (default: Sgns-type wagon, 14.2 m)");
+  v.quantity("axle_spacing", o.axle_spacing_m, kLength, positive(),
+             "wheelbase: distance between the axles of a bogie (default: Y25 bogie, 1.8 m)");
+  v.integer("axles_per_bogie", o.axles_per_bogie, in_range(1, 4), "axles of each of the two bogies of a car");
+  v.integer_list("flat_axles", o.flat_axles,
+                 "axles (1 = the front axle of the train, counted to the rear) whose wheels carry vehicle.flats; "
+                 "the others roll with the case's roughness but without flats");
+  v.text("flat_phases", o.flat_phases, {"spread", "aligned"},
+         "each wheel's revolution phase: spread (axle i turned by i times the golden fraction 0.618 of a turn "
+         "from the simulated wheel) or aligned (every wheel strikes at the track positions of the simulated one)");
+}
+
 void visit(FieldVisitor& v, Case& o) {
   v.text("name", o.name, {}, "case name; names the results folder");
   v.text("description", o.description, {}, "free text");
@@ -341,6 +363,7 @@ void visit(FieldVisitor& v, Case& o) {
   visit_table(v, "output", o.output, "results folder and probes");
   visit_table(v, "frf", o.frf, "virtual hammer test (railnoise frf)");
   visit_table(v, "sound", o.sound, "sound radiation and receivers");
+  visit_table(v, "train", o.train, "a train passing the receivers: ISO 3095 pass-by quantities");
 }
 
 SourceLocation Case::locate(const std::string& dotted_key) const {

@@ -22,6 +22,7 @@ namespace railnoise::config {
 // The models' options, composed here (and named in config:: for the code that reads cases).
 using acoustics::ReceiverOptions;
 using acoustics::SoundOptions;
+using acoustics::TrainOptions;
 using contact::ContactOptions;
 using track::FishplateOptions;
 using track::JointOptions;
@@ -88,6 +89,7 @@ struct Case {
   OutputOptions output;
   FrfOptions frf;
   SoundOptions sound;
+  TrainOptions train;
   std::string source_file;  // the case file ("" for the built-in case)
   std::map<std::string, SourceLocation> sources;  // dotted key -> where it was set
 
@@ -118,6 +120,7 @@ void visit(FieldVisitor& v, OutputOptions& o);
 void visit(FieldVisitor& v, FrfOptions& o);
 void visit(FieldVisitor& v, ReceiverOptions& o);
 void visit(FieldVisitor& v, SoundOptions& o);
+void visit(FieldVisitor& v, TrainOptions& o);
 void visit(FieldVisitor& v, Case& o);
 
 }  // namespace railnoise::config

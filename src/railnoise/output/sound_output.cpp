@@ -98,9 +98,11 @@ nlohmann::json sound_json(const acoustics::SoundResult& s) {
           {"warnings", s.warnings}};
 }
 
-std::string sound_comparison_csv(const acoustics::SoundResult& with, const acoustics::SoundResult& without) {
-  std::string out = "# sound with the case's wheel flats and without them (same track, speed and receivers)\n"
-                    "receiver,model,component,band_nominal_Hz,band_centre_Hz,LpA_with_dBA,LpA_without_dBA,difference_dB\n";
+std::string sound_comparison_csv(const acoustics::SoundResult& with, const acoustics::SoundResult& without,
+                                 const std::string& baseline_note) {
+  std::string out = "# sound with the case's wheel flats and without them (same track, speed and receivers)\n";
+  if (!baseline_note.empty()) out += "# " + baseline_note + "\n";
+  out += "receiver,model,component,band_nominal_Hz,band_centre_Hz,LpA_with_dBA,LpA_without_dBA,difference_dB\n";
   for (std::size_t i = 0; i < with.receivers.size() && i < without.receivers.size(); ++i) {
     const auto& a = with.receivers[i];
     const auto& b = without.receivers[i];

@@ -17,7 +17,9 @@ std::string radiation_efficiency_csv(const acoustics::SoundResult& s);
 std::string passby_level_csv(const acoustics::SoundResult& s);
 nlohmann::json sound_json(const acoustics::SoundResult& s);
 // Per receiver, model, component and band: level with and without the defects, and the difference.
-std::string sound_comparison_csv(const acoustics::SoundResult& with, const acoustics::SoundResult& without);
+// baseline_note: what the run without the defects keeps (a "# " comment line when not empty).
+std::string sound_comparison_csv(const acoustics::SoundResult& with, const acoustics::SoundResult& without,
+                                 const std::string& baseline_note = "");
 void write_sound_results(const std::string& dir, const acoustics::SoundResult& s);
 
 }  // namespace railnoise::output

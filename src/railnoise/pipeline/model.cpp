@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "railnoise/pipeline/model.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
 
 #include <fmt/format.h>
 
@@ -204,7 +205,8 @@ ResourceEstimate estimate_resources(const Model& m, bool explicit_scheme, double
   n.probes = m.interaction.probes.size();
   n.field_rail_points = m.interaction.field_rail_x_m.size();
   n.field_sleepers = m.interaction.field_sleepers ? sleepers : 0;
-  n.second_run = c.sound.enabled && c.sound.compare_without_flats && !c.vehicle.flats.empty();
+  n.second_run = c.sound.enabled && !c.vehicle.flats.empty() &&
+                 (c.sound.compare_without_flats || passby_needs_run_without_flats(c));
   n.sound = c.sound.enabled;
   return estimate_time_domain(c, n);
 }

@@ -66,6 +66,15 @@ Model build(const config::Case& c, const std::function<void(double)>& geometry_p
 std::vector<Diagnostic> validate_case(const config::Case& c);
 // Values that are possible but look like a unit mistake (a bare number taken as SI): warnings.
 std::vector<std::string> plausibility_warnings(const config::Case& c);
+// The wheel revolution the train pass-by simulates (issue 13): wheel centre x from x_start_m to
+// x_end_m = x_start_m + 2 pi R, centred on the first impact of vehicle.flats[0] at least half a
+// revolution after run.start_position; from run.start_position without flats.
+struct RevolutionWindow {
+  double x_start_m = 0, x_end_m = 0;
+  std::optional<double> impact_x_m;
+};
+RevolutionWindow revolution_window(const config::Case& c);
+
 // Keys the user gave that the case's path does not use (no input is silently ignored): warnings.
 std::vector<std::string> unused_input_warnings(const config::Case& c);
 

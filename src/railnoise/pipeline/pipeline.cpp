@@ -110,6 +110,21 @@ acoustics::SoundResult sound(const Model& m, const dynamics::InteractionResult& 
   return sound(m, vibration_field(m, r), &r);
 }
 
+namespace {
+// The case again without its wheel flats, keeping its roughness (item 7 of issue 13): the baseline
+// of sound.compare_without_flats (its sound into r when `compare`) and the wheels without flats
+// of the train pass-by.
+Solution run_without_flats(RunResult& r, const RunOptions& o, bool compare) {
+  config::Case smooth = r.model.resolved;
+  smooth.vehicle.flats.clear();
+  if (o.message) o.message("second run without the wheel flats (the case's roughness kept)");
+  const Model m2 = build(smooth);
+  Solution s2 = solve(m2);
+  if (compare) r.sound_without_defects = sound(m2, s2, vibration_field(m2, s2));
+  return s2;
+}
+}  // namespace
+
 RunResult run(const config::Case& c, const RunOptions& o) {
   if (!c.run.speeds_m_per_s.empty())
     throw InputError(at_key(c, "run.speeds", "this case is a speed study: run it as one (railnoise run, "
@@ -124,7 +139,7 @@ RunResult run_with_spectra(const config::Case& c, const RunOptions& o, std::opti
 
 RunResult run_built(Model model, const RunOptions& o, std::optional<CaseSpectra>* spectra,
                     std::chrono::steady_clock::time_point t0) {
-  RunResult r{std::move(model), {}, {}, {}, {}, {}, 0};
+  RunResult r{std::move(model), {}, {}, {}, {}, {}, {}, 0};
   r.warnings = r.model.warnings;
   if (o.built) o.built(r.model);
   std::future<void> rail_radiation = start_rail_radiation(r.model);
@@ -135,13 +150,15 @@ RunResult run_built(Model model, const RunOptions& o, std::optional<CaseSpectra>
     r.sound = sound(r.model, r.solution, *r.field, o.bem_progress);
     r.warnings.insert(r.warnings.end(), r.sound->warnings.begin(), r.sound->warnings.end());
   }
-  if (r.sound && r.solution.time && r.model.resolved.sound.compare_without_flats) {
-    config::Case smooth = r.model.resolved;
-    smooth.vehicle.flats.clear();
-    if (o.message) o.message("second run without the wheel flats");
-    const Model m2 = build(smooth);
-    const Solution s2 = solve(m2);
-    r.sound_without_defects = sound(m2, s2, vibration_field(m2, s2));
+  const config::Case& c = r.model.resolved;
+  const bool compare = r.sound && r.solution.time && c.sound.compare_without_flats;
+  const bool passby = r.sound && r.solution.time && c.train.enabled;
+  std::optional<Solution> without_flats;
+  if (compare || (passby && passby_needs_run_without_flats(c)))
+    without_flats = run_without_flats(r, o, compare);
+  if (passby) {
+    r.passby = train_passby(r.model, *r.solution.time, without_flats ? &*without_flats->time : nullptr);
+    r.warnings.insert(r.warnings.end(), r.passby->warnings.begin(), r.passby->warnings.end());
   }
   r.wall_time_s = seconds_since(t0);
   return r;

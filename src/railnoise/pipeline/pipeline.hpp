@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "railnoise/acoustics/sound_model.hpp"
+#include "railnoise/acoustics/train_passby.hpp"
 #include "railnoise/config/case.hpp"
 #include "railnoise/dynamics/frf.hpp"
 #include "railnoise/dynamics/interaction.hpp"
@@ -77,6 +78,7 @@ struct RunResult {
   std::optional<field::VibrationField> field;                   // computed when there is sound
   std::optional<acoustics::SoundResult> sound;                  // sound.enabled (always in frequency)
   std::optional<acoustics::SoundResult> sound_without_defects;  // sound.compare_without_flats
+  std::optional<acoustics::TrainPassby> passby;                 // train.enabled
   std::vector<std::string> warnings;                            // the model's, then the sound stage's
   double wall_time_s = 0;                                       // the whole run
   const config::Case& resolved() const { return model.resolved; }
@@ -94,6 +96,16 @@ RunResult run_with_spectra(const config::Case& c, const RunOptions& options, std
 RunResult run_built(Model model, const RunOptions& options, std::optional<CaseSpectra>* spectra,
                     std::chrono::steady_clock::time_point started);
 
+// The train pass-by (train.enabled, issue 13): one wheel revolution of each wheel state, the
+// window of revolution_window(), from the run with the case's flats and (where some axle has none)
+// the run without them; the train of the case assembled from them at the case's receivers.
+acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionResult& with_flats,
+                                    const dynamics::InteractionResult* without_flats);
+// Whether the pass-by needs the run without the flats (the case has flats and an axle without).
+bool passby_needs_run_without_flats(const config::Case& c);
+// The note on the baseline of a comparison "with vs without flats" (which roughness it keeps).
+std::string without_flats_baseline_note(const config::Case& c);
+
 // The results folder: --out, else output.directory, else results/<name>.
 std::string results_directory(const config::Case& c, const std::string& out_option = "");
 // Writes the run's files into dir and returns their names, in the order written. The folder is
@@ -102,9 +114,14 @@ std::vector<std::string> write(const RunResult& r, const std::string& dir);
 // The same from the stages (sound may be null for a time-domain run without sound).
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                                const acoustics::SoundResult* sound_without_defects, const std::string& dir);
+// The same with the train pass-by (passby.csv, passby_spectra.csv, passby_history.csv).
+std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                               const acoustics::SoundResult* sound_without_defects,
+                               const acoustics::TrainPassby* passby, const std::string& dir);
 // summary.json of a run, as written.
 std::string summary_json(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                         const acoustics::SoundResult* sound_without_defects);
+                         const acoustics::SoundResult* sound_without_defects,
+                         const acoustics::TrainPassby* passby = nullptr);
 
 // The case at each speed of run.speeds (sound must be enabled): each run's results into
 // <dir>/speed_<V>kmh/, then speed_study.csv and speed_study.json into dir (dir "": no files).

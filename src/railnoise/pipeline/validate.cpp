@@ -191,6 +191,76 @@ void check_files(const Case& c, std::vector<Diagnostic>& p) {
   }
 }
 
+// The train of the pass-by (train.enabled): what it is assembled from, its geometry, its flat
+// axles, and the wheel revolution it needs inside the run.
+void check_train_sources(const Case& c, std::vector<Diagnostic>& p) {
+  if (!c.sound.enabled) p.push_back(at_key(c, "train.enabled", "the train pass-by needs sound.enabled = true"));
+  if (c.sound.enabled && !c.sound.efficiency_model)
+    p.push_back(at_key(c, "train.enabled", "the train pass-by radiates with the efficiency model: it needs "
+                                           "sound.efficiency_model = true"));
+  if (c.vehicle.model != "wheel")
+    p.push_back(at_key(c, "train.enabled", "the train pass-by is assembled from the single-wheel model: it needs "
+                                           "vehicle.model = \"wheel\""));
+}
+
+void check_train_geometry(const Case& c, std::vector<Diagnostic>& p) {
+  const auto& t = c.train;
+  const double bogie_span = t.axle_spacing_m * (t.axles_per_bogie - 1);
+  if (t.axles_per_bogie > 1 && bogie_span >= t.bogie_spacing_m)
+    p.push_back(at_key(c, "train.axle_spacing",
+                       fmt::format("the {} axles of a bogie span {:.4g} m, not less than train.bogie_spacing = {:.4g} m: "
+                                   "the bogies would overlap", t.axles_per_bogie, bogie_span, t.bogie_spacing_m)));
+  if (t.bogie_spacing_m + bogie_span > t.car_length_m)
+    p.push_back(at_key(c, "train.bogie_spacing",
+                       fmt::format("the outer axles lie {:.4g} m apart, more than train.car_length = {:.4g} m: they "
+                                   "would be outside the car", t.bogie_spacing_m + bogie_span, t.car_length_m)));
+  const int axles = t.cars * 2 * t.axles_per_bogie;
+  for (std::size_t i = 0; i < t.flat_axles.size(); ++i) {
+    const int a = t.flat_axles[i];
+    if (a < 1 || a > axles)
+      p.push_back(at_key(c, "train.flat_axles",
+                         fmt::format("axle {} is not on the train: it has {} axles (1 = the front axle)", a, axles)));
+    if (std::find(t.flat_axles.begin(), t.flat_axles.begin() + static_cast<std::ptrdiff_t>(i), a) !=
+        t.flat_axles.begin() + static_cast<std::ptrdiff_t>(i))
+      p.push_back(at_key(c, "train.flat_axles", fmt::format("lists axle {} twice", a)));
+  }
+}
+
+// (run.domain = "frequency" ignores the train, with a warning: unused_input_warnings.)
+void check_train(const Case& c, std::vector<Diagnostic>& p) {
+  if (!c.train.enabled || c.run.domain != "time") return;
+  check_train_sources(c, p);
+  check_train_geometry(c, p);
+  const RevolutionWindow w = revolution_window(c);
+  const double run_end = c.run.start_position_m + c.run.travel_distance_m;
+  if (w.x_end_m > run_end + 1e-9)
+    p.push_back(at_key(c, "run.travel_distance",
+                       fmt::format("the train pass-by simulates one wheel revolution (2 pi R = {:.4f} m){}: the wheel "
+                                   "centre from x = {:.4f} to {:.4f} m, but the run ends at x = {:.4f} m; set "
+                                   "run.travel_distance >= {:.4f} m",
+                                   w.x_end_m - w.x_start_m,
+                                   w.impact_x_m ? fmt::format(" centred on the flat impact at x = {:.4f} m", *w.impact_x_m)
+                                                : std::string(" from run.start_position"),
+                                   w.x_start_m, w.x_end_m, run_end, w.x_end_m - c.run.start_position_m)));
+}
+
+// [train] keys that this run does not use.
+std::vector<std::string> unused_train_warnings(const Case& c) {
+  std::vector<std::string> given, flat_keys;
+  for (const auto& [key, where] : c.sources) {
+    if (key.rfind("train.", 0) != 0 || key == "train.enabled") continue;
+    given.push_back(key);
+    if (key == "train.flat_axles" || key == "train.flat_phases") flat_keys.push_back(key);
+  }
+  if (!c.train.enabled && !given.empty())
+    return {fmt::format("train.enabled = false: these [train] settings are not used: {} (set train.enabled = true "
+                        "for the train pass-by)", fmt::join(given, ", "))};
+  if (c.train.enabled && c.vehicle.flats.empty() && !flat_keys.empty())
+    return {fmt::format("the case has no vehicle.flats: {} not used (every axle runs the case as it is)",
+                        fmt::join(flat_keys, ", "))};
+  return {};
+}
+
 }  // namespace
 
 double max_height_m(const Profile& profile) {
@@ -228,11 +298,14 @@ std::vector<std::string> unused_input_warnings(const Case& c) {
     if (!c.output.probes.empty()) unused.push_back("output.probes");
     if (!c.track.support_overrides.empty()) unused.push_back("track.support_overrides");
     if (c.sound.compare_without_flats) unused.push_back("sound.compare_without_flats");
-    if (unused.empty()) return {};
-    return {fmt::format("run.domain = \"frequency\" ignores these settings of the time-domain engine: {}",
-                        fmt::join(unused, ", "))};
+    if (c.train.enabled) unused.push_back("train (the pass-by is assembled from time-domain wheel revolutions)");
+    std::vector<std::string> w = unused_train_warnings(c);
+    if (!unused.empty())
+      w.push_back(fmt::format("run.domain = \"frequency\" ignores these settings of the time-domain engine: {}",
+                              fmt::join(unused, ", ")));
+    return w;
   }
-  std::vector<std::string> w;
+  std::vector<std::string> w = unused_train_warnings(c);
   if (given("run.threads") && c.run.speeds_m_per_s.empty())
     w.push_back("run.threads is used by a speed study (run.speeds) only: this run is a single one, on one thread");
   if (!c.vehicle.wheel_modes.empty())
@@ -257,6 +330,7 @@ std::vector<Diagnostic> validate_case(const Case& c) {
   check_positions(c, p);
   check_rail_section_polygon(c, p);
   check_files(c, p);
+  check_train(c, p);
   return p;
 }
 

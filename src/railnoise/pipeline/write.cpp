@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "railnoise/config/case_io.hpp"
+#include "railnoise/output/passby_output.hpp"
 #include "railnoise/output/results.hpp"
 #include "railnoise/output/sound_output.hpp"
 #include "railnoise/output/spectra.hpp"
@@ -108,7 +109,8 @@ json frequency_summary(const Model& m, const frequency::FrequencyDomainVibration
 // summary.json: the solver's figures and, with sound, its "sound" section (time domain).
 // spectra: the run's band table (time domain; computed by the caller when it also writes spectra.csv).
 json summary_of(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                const acoustics::SoundResult* without, const output::BandTable* spectra) {
+                const acoustics::SoundResult* without, const acoustics::TrainPassby* passby,
+                const output::BandTable* spectra) {
   if (!s.time) {
     RAILNOISE_ASSERT(s.frequency && sound, "a frequency-domain run has a field and sound");
     return frequency_summary(m, *s.frequency, *sound);
@@ -117,8 +119,12 @@ json summary_of(const Model& m, const Solution& s, const acoustics::SoundResult*
                               spectra ? *spectra : output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz));
   if (sound) {
     summary["sound"] = output::sound_json(*sound);
-    if (without) summary["sound"]["without_defects"] = output::sound_json(*without)["receivers"];
+    if (without) {
+      summary["sound"]["without_defects"] = output::sound_json(*without)["receivers"];
+      summary["sound"]["without_defects_baseline"] = without_flats_baseline_note(m.resolved);
+    }
   }
+  if (passby) summary["passby"] = output::passby_json(*passby);
   return summary;
 }
 
@@ -139,13 +145,14 @@ std::vector<std::string> write_time_history(const Model& m, const dynamics::Inte
 }
 
 // The sound files (and the comparison without the defects).
-void write_sound(const acoustics::SoundResult* sound, const acoustics::SoundResult* without, const std::string& dir,
-                 std::vector<std::string>& files) {
+void write_sound(const config::Case& c, const acoustics::SoundResult* sound, const acoustics::SoundResult* without,
+                 const std::string& dir, std::vector<std::string>& files) {
   if (!sound) return;
   output::write_sound_results(dir, *sound);
   files.insert(files.end(), {"sound.csv", "sound_power.csv", "radiation_efficiency.csv", "passby_level.csv"});
   if (!without) return;
-  output::write_file_atomic(dir + "/sound_comparison.csv", output::sound_comparison_csv(*sound, *without));
+  output::write_file_atomic(dir + "/sound_comparison.csv",
+                            output::sound_comparison_csv(*sound, *without, without_flats_baseline_note(c)));
   files.push_back("sound_comparison.csv");
 }
 
@@ -158,12 +165,18 @@ std::string results_directory(const config::Case& c, const std::string& out_opti
 }
 
 std::string summary_json(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                         const acoustics::SoundResult* without) {
-  return summary_of(m, s, sound, without, nullptr).dump(2) + "\n";
+                         const acoustics::SoundResult* without, const acoustics::TrainPassby* passby) {
+  return summary_of(m, s, sound, without, passby, nullptr).dump(2) + "\n";
 }
 
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                                const acoustics::SoundResult* without, const std::string& final_dir) {
+  return write(m, s, sound, without, nullptr, final_dir);
+}
+
+std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                               const acoustics::SoundResult* without, const acoustics::TrainPassby* passby,
+                               const std::string& final_dir) {
   check_same_model(m, s);
   output::StagedFolder folder(final_dir);
   const std::string dir = folder.path();
@@ -181,13 +194,15 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
     spectra = output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz);
     output::write_file_atomic(dir + "/spectra.csv", output::spectra_csv(*spectra, m.resolved.name));
     others = {"spectra.csv", "case.resolved.toml"};
-    write_sound(sound, without, dir, others);
+    write_sound(m.resolved, sound, without, dir, others);
+    if (passby)
+      for (const auto& f : output::write_passby_results(dir, *passby)) others.push_back(f);
   } else {
-    write_sound(sound, nullptr, dir, others);
+    write_sound(m.resolved, sound, nullptr, dir, others);
     others.push_back("case.resolved.toml");
   }
   output::write_file_atomic(dir + "/summary.json",
-                            summary_of(m, s, sound, without, spectra ? &*spectra : nullptr).dump(2) + "\n");
+                            summary_of(m, s, sound, without, passby, spectra ? &*spectra : nullptr).dump(2) + "\n");
   std::vector<std::string> files = {"summary.json"};
   if (history.valid()) {
     const auto written = history.get();
@@ -200,7 +215,7 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
 
 std::vector<std::string> write(const RunResult& r, const std::string& dir) {
   return write(r.model, r.solution, r.sound ? &*r.sound : nullptr,
-               r.sound_without_defects ? &*r.sound_without_defects : nullptr, dir);
+               r.sound_without_defects ? &*r.sound_without_defects : nullptr, r.passby ? &*r.passby : nullptr, dir);
 }
 
 std::string frf_directory(const config::Case& c, const std::string& out_option) {

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The train pass-by of a case (issue 13, items 6 and 7): which revolution of the run represents a
+// wheel state, the states the train needs, and the baseline note of "with vs without flats".
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "railnoise/output/spectra.hpp"
+#include "railnoise/pipeline/pipeline.hpp"
+
+namespace railnoise::pipeline {
+
+RevolutionWindow revolution_window(const config::Case& c) {
+  const double R = c.vehicle.wheel_radius_m, C = 2 * std::numbers::pi * R;
+  const double start = c.run.start_position_m;
+  RevolutionWindow w;
+  if (c.vehicle.flats.empty()) {
+    w.x_start_m = start;
+  } else {
+    // Flat angle a is at the bottom when the wheel centre is at flat_reference_x + a R (+ k C).
+    const double x_flat = c.vehicle.flat_reference_x_m + c.vehicle.flats.front().angle_rad * R;
+    const double k = std::ceil((start + 0.5 * C - x_flat) / C - 1e-9);
+    w.impact_x_m = x_flat + k * C;
+    w.x_start_m = *w.impact_x_m - 0.5 * C;
+  }
+  w.x_end_m = w.x_start_m + C;
+  return w;
+}
+
+bool passby_needs_run_without_flats(const config::Case& c) {
+  if (!c.train.enabled || c.vehicle.flats.empty()) return false;
+  const auto layout = acoustics::train_layout(c.train, true);
+  return std::any_of(layout.axles.begin(), layout.axles.end(), [](const auto& a) { return a.state == 1; });
+}
+
+namespace {
+
+std::string roughness_of(const config::Case& c) {
+  std::vector<std::string> parts;
+  if (c.track.roughness != "none") parts.push_back(fmt::format("track.roughness = \"{}\"", c.track.roughness));
+  if (c.track.irregularity != "none") parts.push_back(fmt::format("track.irregularity = \"{}\"", c.track.irregularity));
+  if (!c.track.roughness_csv.empty()) parts.push_back("track.roughness_csv");
+  if (c.vehicle.wheel_roughness != "none")
+    parts.push_back(fmt::format("vehicle.wheel_roughness = \"{}\"", c.vehicle.wheel_roughness));
+  if (!c.vehicle.wheel_roughness_csv.empty()) parts.push_back("vehicle.wheel_roughness_csv");
+  if (c.track.joint.enabled) parts.push_back("track.joint");
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
+// The window's samples of a run (wheel 1 only), with the wheel centre's x at its first sample.
+acoustics::WheelRevolution wheel_revolution(const config::Case& c, const dynamics::InteractionResult& r,
+                                            const RevolutionWindow& w, const std::string& state) {
+  const auto& h = r.field;
+  const double V = c.run.speed_m_per_s, fs = h.sampling_rate_Hz;
+  const auto first = static_cast<std::size_t>(std::lround((w.x_start_m - c.run.start_position_m) / V * fs));
+  auto count = static_cast<std::size_t>(std::lround((w.x_end_m - w.x_start_m) / V * fs));
+  if (first >= h.samples())
+    throw InputError(at_key(c, "run.travel_distance", "the run does not reach the wheel revolution of the train pass-by"));
+  count = std::min(count, h.samples() - first);
+  auto cut = [&](const std::vector<double>& v) {
+    return std::vector<double>(v.begin() + static_cast<std::ptrdiff_t>(first),
+                               v.begin() + static_cast<std::ptrdiff_t>(first + count));
+  };
+  acoustics::WheelRevolution rev;
+  rev.state = state;
+  rev.contact_x0_m = c.run.start_position_m + V * h.t_s[first];
+  auto& s = rev.histories;
+  s.sampling_rate_Hz = fs;
+  s.t_s = cut(h.t_s);
+  s.rail_x_m = h.rail_x_m;
+  s.sleeper_x_m = h.sleeper_x_m;
+  for (const auto& v : h.rail_v) s.rail_v.push_back(cut(v));
+  for (const auto& v : h.sleeper_v) s.sleeper_v.push_back(cut(v));
+  s.wheel_v.push_back(cut(h.wheel_v.at(0)));
+  return rev;
+}
+
+}  // namespace
+
+std::string without_flats_baseline_note(const config::Case& c) {
+  const std::string rough = roughness_of(c);
+  return rough.empty() ? "baseline: the same case without vehicle.flats; the case has no roughness, so the baseline "
+                         "is a smooth wheel on a smooth rail (the flat's effect is then an upper bound)"
+                       : "baseline: the same case without vehicle.flats, keeping its roughness (" + rough + ")";
+}
+
+acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionResult& with_flats,
+                                    const dynamics::InteractionResult* without_flats) {
+  const config::Case& c = m.resolved;
+  const RevolutionWindow w = revolution_window(c);
+  const bool flats = !c.vehicle.flats.empty();
+  const auto layout = acoustics::train_layout(c.train, flats);
+  std::vector<acoustics::WheelRevolution> revs{wheel_revolution(c, with_flats, w, flats ? "with_flats" : "case")};
+  if (passby_needs_run_without_flats(c)) {
+    RAILNOISE_ASSERT(without_flats != nullptr, "the pass-by needs the run without the flats");
+    revs.push_back(wheel_revolution(c, *without_flats, w, "without_flats"));
+  }
+  const auto& h = revs.front().histories;
+  const auto bands = output::valid_bands(signal::BandKind::third_octave, 2.0 * h.sampling_rate_Hz / h.samples(),
+                                         c.run.max_frequency_Hz, h.sampling_rate_Hz, false);
+  auto p = acoustics::compute_train_passby(revs, layout, source_geometry(m), c.sound, receivers(c), bands);
+  p.notes.push_back(fmt::format("the simulated revolution: wheel centre from x = {:.4f} to {:.4f} m{} (the same "
+                                "stretch for every wheel state); independent of run.travel_distance",
+                                w.x_start_m, w.x_end_m,
+                                w.impact_x_m ? fmt::format(", centred on the flat impact at x = {:.4f} m", *w.impact_x_m)
+                                             : std::string()));
+  const std::string rough = roughness_of(c);
+  p.notes.push_back(rough.empty() ? "every wheel rolls on a smooth rail (the case has no roughness)"
+                                  : "every wheel rolls on the case's roughness (" + rough + ")" +
+                                        (flats ? "; the axles without flats have it too" : ""));
+  return p;
+}
+
+}  // namespace railnoise::pipeline
