@@ -134,9 +134,9 @@ void print_levels(const acoustics::SoundResult& sound) {
 
 void print_passby(const acoustics::TrainPassby& p) {
   for (const auto& r : p.receivers)
-    fmt::print("{} (train pass-by, {} axles, T_p {:.3f} s): L_pAeq,Tp {:.1f} dB(A), TEL {:.1f} dB(A), L_AE {:.1f} dB(A), "
-               "L_pAFmax {:.1f} dB(A)\n",
-               r.receiver.name, p.axles.size(), p.Tp_s, r.LpAeq_Tp_dB, r.TEL_dB, r.LAE_dB, r.LpAFmax_dB);
+    fmt::print("{} (train pass-by, {}, {} axles, T_p {:.3f} s): L_pAeq,Tp {:.1f} dB(A), TEL {:.1f} dB(A), "
+               "L_AE {:.1f} dB(A), L_pAFmax {:.1f} dB(A)\n",
+               r.receiver.name, r.model, p.axles.size(), p.Tp_s, r.LpAeq_Tp_dB, r.TEL_dB, r.LAE_dB, r.LpAFmax_dB);
 }
 
 void print_without_flats(const acoustics::SoundResult& without) {

@@ -28,8 +28,10 @@ TEST(BundledCases, EveryCaseRunsShortened) {
   for (const auto& f : files) {
     const auto c = config::read_case_file(f.string());
     // Keep the part of the run around x = 0 (joint, flat impact), 0.25 m either side.
+    // (train.enabled = false: a shortened run holds no wheel revolution for a pass-by.)
     const auto r = run_short(f.string(), {"run.start_position=\"-0.25 m\"", "run.travel_distance=\"0.5 m\"",
-                                          "run.max_frequency=\"3 kHz\"", "run.time_step=\"auto\""});
+                                          "run.max_frequency=\"3 kHz\"", "run.time_step=\"auto\"",
+                                          "train.enabled=false"});
     // Independent weight: wheel + sprung mass, or half the car + one bogie + four wheels per rail.
     const double weight =
         c.vehicle.model == "car"

@@ -372,7 +372,8 @@ std::vector<std::string> passby_notes(const TrainPassby& p, std::size_t frames) 
                   p.revolution_s, fmt::join(p.states, ", "), frames, 1e3 * p.frame_s),
       "axles, sources and rails add incoherently (energy sum); the axles do not interact through the rail",
       "an impact of every revolution strikes where it struck in the simulation relative to the sleepers; the "
-      "impact response is assumed to die out within half a revolution (the revolution is centred on it)",
+      "impact response is assumed to die out before the next impact (the revolution's ends lie midway between "
+      "impacts)",
       "the other rail, its sleeper ends and wheel vibrate like the modelled one (sound.both_rails)",
       "T_p = train length / speed (front to rear passing the receiver, ISO 3095); TEL: the whole passage's "
       "A-weighted exposure over T_p (ISO 3095:2005); L_AE: the same over 1 s; L_pAFmax: Fast, tau = 0.125 s; "
@@ -385,7 +386,8 @@ std::vector<std::string> passby_notes(const TrainPassby& p, std::size_t frames) 
 
 TrainPassby compute_train_passby(const std::vector<WheelRevolution>& revolutions, const TrainLayout& train,
                                  const SourceGeometry& g, const SoundOptions& so,
-                                 const std::vector<Receiver>& receivers, const signal::BandSet& bands) {
+                                 const std::vector<Receiver>& receivers, const signal::BandSet& bands,
+                                 const TrainLayout* baseline, const std::string& baseline_model) {
   if (revolutions.empty() || bands.size() == 0)
     throw_input_error("train", fmt::format("{} revolutions, {} bands", revolutions.size(), bands.size()),
                       "the train pass-by needs a simulated wheel revolution and at least one band");
@@ -408,7 +410,12 @@ TrainPassby compute_train_passby(const std::vector<WheelRevolution>& revolutions
   out.frame_s = out.revolution_s / static_cast<double>(groups.front().frames);
   out.axles = train.axles;
   const PassbyPaths paths = passby_paths(r, g);
-  for (const auto& rec : receivers) out.receivers.push_back(passby_at_receiver(groups, train, g.speed_m_per_s, paths, rec, bands));
+  for (const auto& rec : receivers) {
+    out.receivers.push_back(passby_at_receiver(groups, train, g.speed_m_per_s, paths, rec, bands));
+    if (!baseline) continue;
+    out.receivers.push_back(passby_at_receiver(groups, *baseline, g.speed_m_per_s, paths, rec, bands));
+    out.receivers.back().model = baseline_model;
+  }
   out.notes = passby_notes(out, groups.front().frames);
   return out;
 }

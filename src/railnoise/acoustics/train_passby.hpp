@@ -114,8 +114,11 @@ struct TrainPassby {
 // group: band powers W = rho c sigma S <v^2> of its rail points (binned by their offset from the
 // contact at the field spacing), sleepers and wheel, in K frames of about 5 ms (each band's frame
 // powers scaled so that their mean is the whole revolution's).
+// With `baseline` (e.g. the same train with every axle in the state without flats), each receiver
+// also gets a row of model `baseline_model` for it.
 TrainPassby compute_train_passby(const std::vector<WheelRevolution>& revolutions, const TrainLayout& train,
                                  const SourceGeometry& g, const SoundOptions& so,
-                                 const std::vector<Receiver>& receivers, const signal::BandSet& bands);
+                                 const std::vector<Receiver>& receivers, const signal::BandSet& bands,
+                                 const TrainLayout* baseline = nullptr, const std::string& baseline_model = "");
 
 }  // namespace railnoise::acoustics

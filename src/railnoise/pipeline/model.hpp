@@ -67,11 +67,11 @@ std::vector<Diagnostic> validate_case(const config::Case& c);
 // Values that are possible but look like a unit mistake (a bare number taken as SI): warnings.
 std::vector<std::string> plausibility_warnings(const config::Case& c);
 // The wheel revolution the train pass-by simulates (issue 13): wheel centre x from x_start_m to
-// x_end_m = x_start_m + 2 pi R, centred on the first impact of vehicle.flats[0] at least half a
-// revolution after run.start_position; from run.start_position without flats.
+// x_end_m = x_start_m + 2 pi R, at or after run.start_position; with flats, its ends lie midway in
+// the largest gap (impact_gap_m) between the impacts of wheel 1's flats, so none straddles them.
 struct RevolutionWindow {
   double x_start_m = 0, x_end_m = 0;
-  std::optional<double> impact_x_m;
+  std::optional<double> impact_gap_m;
 };
 RevolutionWindow revolution_window(const config::Case& c);
 

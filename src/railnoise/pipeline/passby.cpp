@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "railnoise/output/spectra.hpp"
@@ -12,28 +13,50 @@
 
 namespace railnoise::pipeline {
 
+namespace {
+
+// Where the flats of wheel 1 strike within a revolution: flat angle a is at the bottom when the
+// wheel centre is at flat_reference_x + a R (+ k C). Sorted, in [0, C).
+std::vector<double> impact_phases(const config::Case& c, double C) {
+  std::vector<double> p;
+  for (const auto& f : c.vehicle.flats) {
+    if (f.wheel != 1) continue;
+    const double x = c.vehicle.flat_reference_x_m + f.angle_rad * c.vehicle.wheel_radius_m;
+    p.push_back(x - C * std::floor(x / C));
+  }
+  std::sort(p.begin(), p.end());
+  return p;
+}
+
+}  // namespace
+
+// The revolution's ends lie midway in the largest gap between impacts (for one flat: half a
+// revolution from it), so that no impact straddles them; of the largest gaps, the one giving the
+// earliest revolution at or after run.start_position.
 RevolutionWindow revolution_window(const config::Case& c) {
-  const double R = c.vehicle.wheel_radius_m, C = 2 * std::numbers::pi * R;
+  const double C = 2 * std::numbers::pi * c.vehicle.wheel_radius_m;
   const double start = c.run.start_position_m;
   RevolutionWindow w;
-  if (c.vehicle.flats.empty()) {
-    w.x_start_m = start;
-  } else {
-    // Flat angle a is at the bottom when the wheel centre is at flat_reference_x + a R (+ k C).
-    const double x_flat = c.vehicle.flat_reference_x_m + c.vehicle.flats.front().angle_rad * R;
-    const double k = std::ceil((start + 0.5 * C - x_flat) / C - 1e-9);
-    w.impact_x_m = x_flat + k * C;
-    w.x_start_m = *w.impact_x_m - 0.5 * C;
+  w.x_start_m = start;
+  const auto p = impact_phases(c, C);
+  if (!p.empty()) {
+    double largest = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) largest = std::max(largest, (i + 1 < p.size() ? p[i + 1] : p[0] + C) - p[i]);
+    w.x_start_m = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double gap = (i + 1 < p.size() ? p[i + 1] : p[0] + C) - p[i];
+      if (gap < largest * (1 - 1e-9)) continue;
+      const double mid = p[i] + 0.5 * gap;
+      w.x_start_m = std::min(w.x_start_m, mid + C * std::ceil((start - mid) / C - 1e-9));
+    }
+    w.impact_gap_m = largest;
   }
   w.x_end_m = w.x_start_m + C;
   return w;
 }
 
-bool passby_needs_run_without_flats(const config::Case& c) {
-  if (!c.train.enabled || c.vehicle.flats.empty()) return false;
-  const auto layout = acoustics::train_layout(c.train, true);
-  return std::any_of(layout.axles.begin(), layout.axles.end(), [](const auto& a) { return a.state == 1; });
-}
+// The axles without flats roll as the run without them; the baseline train has no flat at all.
+bool passby_needs_run_without_flats(const config::Case& c) { return c.train.enabled && !c.vehicle.flats.empty(); }
 
 namespace {
 
@@ -93,19 +116,28 @@ acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionR
   const bool flats = !c.vehicle.flats.empty();
   const auto layout = acoustics::train_layout(c.train, flats);
   std::vector<acoustics::WheelRevolution> revs{wheel_revolution(c, with_flats, w, flats ? "with_flats" : "case")};
-  if (passby_needs_run_without_flats(c)) {
-    RAILNOISE_ASSERT(without_flats != nullptr, "the pass-by needs the run without the flats");
+  RAILNOISE_ASSERT(without_flats != nullptr || !passby_needs_run_without_flats(c),
+                   "the pass-by needs the run without the flats");
+  // The same train without any flat (item 7: the baseline keeps the case's roughness).
+  std::optional<acoustics::TrainLayout> baseline;
+  if (flats && without_flats) {
     revs.push_back(wheel_revolution(c, *without_flats, w, "without_flats"));
+    baseline = layout;
+    for (auto& a : baseline->axles) a.state = 1;
   }
   const auto& h = revs.front().histories;
   const auto bands = output::valid_bands(signal::BandKind::third_octave, 2.0 * h.sampling_rate_Hz / h.samples(),
                                          c.run.max_frequency_Hz, h.sampling_rate_Hz, false);
-  auto p = acoustics::compute_train_passby(revs, layout, source_geometry(m), c.sound, receivers(c), bands);
+  auto p = acoustics::compute_train_passby(revs, layout, source_geometry(m), c.sound, receivers(c), bands,
+                                           baseline ? &*baseline : nullptr, "efficiency_without_flats");
+  if (baseline) p.notes.push_back("model efficiency_without_flats: the same train with no flat on any axle; " +
+                                  without_flats_baseline_note(c));
   p.notes.push_back(fmt::format("the simulated revolution: wheel centre from x = {:.4f} to {:.4f} m{} (the same "
                                 "stretch for every wheel state); independent of run.travel_distance",
                                 w.x_start_m, w.x_end_m,
-                                w.impact_x_m ? fmt::format(", centred on the flat impact at x = {:.4f} m", *w.impact_x_m)
-                                             : std::string()));
+                                w.impact_gap_m ? fmt::format(", its ends midway between flat impacts {:.4f} m apart",
+                                                             *w.impact_gap_m)
+                                               : std::string()));
   const std::string rough = roughness_of(c);
   p.notes.push_back(rough.empty() ? "every wheel rolls on a smooth rail (the case has no roughness)"
                                   : "every wheel rolls on the case's roughness (" + rough + ")" +

@@ -101,7 +101,8 @@ RunResult run_built(Model model, const RunOptions& options, std::optional<CaseSp
 // the run without them; the train of the case assembled from them at the case's receivers.
 acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionResult& with_flats,
                                     const dynamics::InteractionResult* without_flats);
-// Whether the pass-by needs the run without the flats (the case has flats and an axle without).
+// Whether the pass-by needs the run without the flats (train.enabled and the case has flats: for
+// the axles without flats and for the same train without any, model "efficiency_without_flats").
 bool passby_needs_run_without_flats(const config::Case& c);
 // The note on the baseline of a comparison "with vs without flats" (which roughness it keeps).
 std::string without_flats_baseline_note(const config::Case& c);

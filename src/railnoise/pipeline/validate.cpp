@@ -239,8 +239,8 @@ void check_train(const Case& c, std::vector<Diagnostic>& p) {
                                    "centre from x = {:.4f} to {:.4f} m, but the run ends at x = {:.4f} m; set "
                                    "run.travel_distance >= {:.4f} m",
                                    w.x_end_m - w.x_start_m,
-                                   w.impact_x_m ? fmt::format(" centred on the flat impact at x = {:.4f} m", *w.impact_x_m)
-                                                : std::string(" from run.start_position"),
+                                   w.impact_gap_m ? std::string(" with its ends midway between flat impacts")
+                                                  : std::string(" from run.start_position"),
                                    w.x_start_m, w.x_end_m, run_end, w.x_end_m - c.run.start_position_m)));
 }
 
