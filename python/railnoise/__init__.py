@@ -253,6 +253,13 @@ class RunResult:
         return Sound(s) if s is not None else None
 
     @property
+    def passby(self):
+        """The train pass-by (train.enabled): Tp_s, states, notes and .receivers, one dict per
+        receiver and model with LpAeq_Tp_dBA, TEL_dBA, LAE_dBA, LpAFmax_dBA and the level history;
+        None without [train]."""
+        return self._core.passby
+
+    @property
     def time_s(self):
         return self._core.solution.time_s
 

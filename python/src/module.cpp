@@ -404,11 +404,50 @@ void bind_sound(py::module_& m) {
 
 // ---- The whole run -----------------------------------------------------------------------------
 
+using PassbyPtr = std::shared_ptr<acoustics::TrainPassby>;
+
+// The train pass-by (train.enabled): its figures, and per receiver and model a dict of the
+// ISO 3095 quantities and the level history.
+void bind_passby(py::module_& m) {
+  using P = acoustics::TrainPassby;
+  py::class_<P, PassbyPtr>(m, "TrainPassby", "ISO 3095 pass-by quantities of the case's train at each receiver")
+      .def_readonly("Tp_s", &P::Tp_s)
+      .def_readonly("speed_m_per_s", &P::speed_m_per_s)
+      .def_readonly("train_length_m", &P::train_length_m)
+      .def_readonly("revolution_s", &P::revolution_s)
+      .def_readonly("states", &P::states)
+      .def_readonly("notes", &P::notes)
+      .def_readonly("warnings", &P::warnings)
+      .def_property_readonly("band_centre_Hz", [](const P& p) { return p.bands.centres(); })
+      .def_property_readonly("receivers", [](const PassbyPtr& p) {
+        py::list out;
+        for (const auto& r : p->receivers) {
+          py::dict d;
+          d["name"] = r.receiver.name;
+          d["model"] = r.model;
+          d["LpAeq_Tp_dBA"] = r.LpAeq_Tp_dB;
+          d["TEL_dBA"] = r.TEL_dB;
+          d["LAE_dBA"] = r.LAE_dB;
+          d["LpAFmax_dBA"] = r.LpAFmax_dB;
+          d["history_t_s"] = view(r.history_t_s, p);
+          d["history_LpA_dBA"] = view(r.history_LpA_dB, p);
+          d["history_LpAF_dBA"] = view(r.history_LpAF_dB, p);
+          out.append(d);
+        }
+        return out;
+      })
+      .def("__repr__", [](const P& p) {
+        return fmt::format("<railnoise.TrainPassby: {} axles, T_p {:.3f} s, {} receiver results>", p.axles.size(),
+                           p.Tp_s, p.receivers.size());
+      });
+}
+
 struct Run {
   ModelPtr model;
   SolutionPtr solution;
   FieldPtr field;
   SoundPtr sound, sound_without_defects;
+  PassbyPtr passby;
   std::vector<std::string> warnings;
   double wall_time_s = 0;
 };
@@ -425,6 +464,7 @@ std::shared_ptr<Run> run_case(const config::Case& c, const py::object& progress)
   if (r.sound) run->sound = std::make_shared<acoustics::SoundResult>(std::move(*r.sound));
   if (r.sound_without_defects)
     run->sound_without_defects = std::make_shared<acoustics::SoundResult>(std::move(*r.sound_without_defects));
+  if (r.passby) run->passby = std::make_shared<acoustics::TrainPassby>(std::move(*r.passby));
   run->warnings = std::move(r.warnings);
   run->wall_time_s = r.wall_time_s;
   return run;
@@ -432,14 +472,14 @@ std::shared_ptr<Run> run_case(const config::Case& c, const py::object& progress)
 
 std::vector<std::string> write_run(const Run& r, const std::string& dir) {
   py::gil_scoped_release release;
-  return pipeline::write(*r.model, *r.solution, r.sound.get(), r.sound_without_defects.get(), dir);
+  return pipeline::write(*r.model, *r.solution, r.sound.get(), r.sound_without_defects.get(), r.passby.get(), dir);
 }
 
 void bind_run(py::module_& m) {
   py::class_<Run, std::shared_ptr<Run>>(m, "RunResult", "a whole run: model, solution, field, sound")
       .def(py::init([](ModelPtr model, SolutionPtr s, FieldPtr f, SoundPtr snd, SoundPtr without) {
              pipeline::check_same_model(*model, *s);
-             auto r = std::make_shared<Run>(Run{model, s, f, snd, without, model->warnings, 0});
+             auto r = std::make_shared<Run>(Run{model, s, f, snd, without, nullptr, model->warnings, 0});
              if (snd) r->warnings.insert(r->warnings.end(), snd->warnings.begin(), snd->warnings.end());
              return r;
            }),
@@ -450,10 +490,12 @@ void bind_run(py::module_& m) {
       .def_readonly("field", &Run::field)
       .def_readonly("sound", &Run::sound)
       .def_readonly("sound_without_defects", &Run::sound_without_defects)
+      .def_readonly("passby", &Run::passby, "the train pass-by (train.enabled), else None")
       .def_readonly("warnings", &Run::warnings)
       .def_readonly("wall_time_s", &Run::wall_time_s)
       .def("summary_json", [](const Run& r) {
-        return pipeline::summary_json(*r.model, *r.solution, r.sound.get(), r.sound_without_defects.get());
+        return pipeline::summary_json(*r.model, *r.solution, r.sound.get(), r.sound_without_defects.get(),
+                                      r.passby.get());
       })
       .def("spectra_json", [](const Run& r) {
         return output::spectra_json(time_of(r.solution), r.model->resolved.run.max_frequency_Hz).dump();
@@ -586,6 +628,7 @@ PYBIND11_MODULE(_railnoise, m) {
   bind_field(m);
   bind_receiver(m);
   bind_sound(m);
+  bind_passby(m);
   bind_run(m);
   bind_frf(m);
   bind_study(m);

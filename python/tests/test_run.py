@@ -190,7 +190,10 @@ def test_short_overrides_are_accepted():
     assert case["run.travel_distance"] == pytest.approx(0.6)
     assert case["run.start_position"] == pytest.approx(-0.3)
     assert case["run.max_frequency"] == pytest.approx(3000.0)
-    assert rn.check(case) == ([], [])
+    problems, warnings = rn.check(case)
+    assert problems == []
+    # the case's ISO 3095 roughness is synthesised (a note, not a problem)
+    assert all(w.startswith("synthesised rail roughness") for w in warnings), warnings
 
 
 def test_resolved_case_repr(flat_run):

@@ -184,6 +184,11 @@ TEST(PipelineRegression, InsulatedJoint100kmh) {
 // railnoise run cases/wheel_flat_150kmh.toml --out /tmp/base/wheel_flat_150kmh --quiet
 TEST(PipelineRegression, WheelFlat150kmh) { check_run("wheel_flat_150kmh", "cases/wheel_flat_150kmh.toml"); }
 
+// railnoise run cases/wheel_flat_passby_150kmh.toml --out /tmp/base/wheel_flat_passby_150kmh --quiet
+TEST(PipelineRegression, WheelFlatPassby150kmh) {
+  check_run("wheel_flat_passby_150kmh", "cases/wheel_flat_passby_150kmh.toml");
+}
+
 // railnoise run cases/urban_rolling_noise.toml --out /tmp/base/urban_rolling_noise --quiet (a speed study)
 TEST(PipelineRegression, UrbanRollingNoiseSpeedStudy) {
   check_run("urban_rolling_noise", "cases/urban_rolling_noise.toml");

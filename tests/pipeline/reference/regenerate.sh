@@ -10,6 +10,7 @@ trap 'rm -rf "$tmp"' EXIT
 ref=tests/pipeline/reference
 "$rn" run cases/insulated_joint_100kmh.toml --out "$tmp/insulated_joint_100kmh" --quiet >/dev/null
 "$rn" run cases/wheel_flat_150kmh.toml --out "$tmp/wheel_flat_150kmh" --quiet >/dev/null
+"$rn" run cases/wheel_flat_passby_150kmh.toml --out "$tmp/wheel_flat_passby_150kmh" --quiet >/dev/null
 "$rn" run cases/urban_rolling_noise.toml --out "$tmp/urban_rolling_noise" --quiet >/dev/null
 "$rn" run cases/urban_rolling_noise.toml --set run.domain=frequency --out "$tmp/urban_freq" --quiet >/dev/null
 "$rn" run cases/wheel_flat_150kmh.toml --set run.domain=frequency --set 'vehicle.flats=[]' \
