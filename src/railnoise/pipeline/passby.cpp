@@ -109,6 +109,15 @@ std::string without_flats_baseline_note(const config::Case& c) {
                        : "baseline: the same case without vehicle.flats, keeping its roughness (" + rough + ")";
 }
 
+// As the run's field (pipeline.cpp): from 2 / T to max_frequency, T the revolution's duration.
+signal::BandSet passby_bands(const Model& m) {
+  const auto& c = m.resolved;
+  const RevolutionWindow w = revolution_window(c);
+  const double fs = 1.0 / (m.settings.dt_s * m.settings.record_every);
+  const double samples = std::round((w.x_end_m - w.x_start_m) / c.run.speed_m_per_s * fs);
+  return output::valid_bands(signal::BandKind::third_octave, 2.0 * fs / samples, c.run.max_frequency_Hz, fs, false);
+}
+
 acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionResult& with_flats,
                                     const dynamics::InteractionResult* without_flats) {
   const config::Case& c = m.resolved;
@@ -125,9 +134,7 @@ acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionR
     baseline = layout;
     for (auto& a : baseline->axles) a.state = 1;
   }
-  const auto& h = revs.front().histories;
-  const auto bands = output::valid_bands(signal::BandKind::third_octave, 2.0 * h.sampling_rate_Hz / h.samples(),
-                                         c.run.max_frequency_Hz, h.sampling_rate_Hz, false);
+  const auto bands = passby_bands(m);
   auto p = acoustics::compute_train_passby(revs, layout, source_geometry(m), c.sound, receivers(c), bands,
                                            baseline ? &*baseline : nullptr, "efficiency_without_flats");
   if (baseline) p.notes.push_back("model efficiency_without_flats: the same train with no flat on any axle; " +

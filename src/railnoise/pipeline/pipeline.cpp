@@ -77,9 +77,12 @@ std::future<void> start_rail_radiation(const Model& m) {
   const auto& S = m.settings;
   const std::size_t samples = S.steps / static_cast<std::size_t>(S.record_every) + 1;  // as the recorder
   const signal::BandSet bands = time_field_bands(m, samples, 1.0 / (S.dt_s * S.record_every));
-  return std::async(std::launch::async, [geometry = source_geometry(m), options = m.resolved.sound, bands] {
+  // The train pass-by's bands (one revolution) next, when the case has a train.
+  const signal::BandSet passby = m.resolved.train.enabled ? passby_bands(m) : signal::BandSet{};
+  return std::async(std::launch::async, [geometry = source_geometry(m), options = m.resolved.sound, bands, passby] {
     try {
       acoustics::precompute_rail_radiation(geometry, options, bands, 1);
+      acoustics::precompute_rail_radiation(geometry, options, passby, 1);
     } catch (const std::exception&) {
     }
   });

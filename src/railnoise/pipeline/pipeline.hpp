@@ -101,6 +101,8 @@ RunResult run_built(Model model, const RunOptions& options, std::optional<CaseSp
 // the run without them; the train of the case assembled from them at the case's receivers.
 acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionResult& with_flats,
                                     const dynamics::InteractionResult* without_flats);
+// The third-octave bands of the pass-by (those of a field of one revolution's duration).
+signal::BandSet passby_bands(const Model& m);
 // Whether the pass-by needs the run without the flats (train.enabled and the case has flats: for
 // the axles without flats and for the same train without any, model "efficiency_without_flats").
 bool passby_needs_run_without_flats(const config::Case& c);
