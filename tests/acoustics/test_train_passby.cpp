@@ -102,6 +102,37 @@ TEST(TrainPassby, MovingPointSourceMatchesClosedForms) {
   EXPECT_NEAR(r.LpAeq_Tp_dB, 10 * std::log10(leq_exact / 4e-10), 0.05);
 }
 
+// The rail's vibration travels with the contact as sources at offsets xi: a uniform line of
+// length L (60 cells) against seed 001 eq. 8 (the whole passage) and eq. 7 evaluated directly over
+// the T_p window centred on the line's passing (passby.hpp: adaptive quadrature in xi and t).
+TEST(TrainPassby, MovingLineSourceMatchesSeed001Eqs7And8) {
+  const double length = 20.0, L = 6.0, per_metre = 2e-4;
+  const int cells = 60;
+  SourceGroup g;
+  g.revolution_s = 0.004;
+  for (int i = 0; i < cells; ++i) {
+    g.xi_m[kRailFamily].push_back(-0.5 * L + (i + 0.5) * L / cells);
+    g.power_W[kRailFamily].push_back({{per_metre * L / cells}});
+  }
+  g.xi_m[kWheelFamily] = {0.0};
+  g.power_W[kWheelFamily] = {{{0.0}}};
+  PassbyPaths paths;
+  paths[kRailFamily] = {FamilyPath{0.0, 0.0, 1.0, free_field()}};
+  paths[kWheelFamily] = paths[kRailFamily];
+  const TrainLayout train{length, {TrainAxle{0.5 * length, 0, 0.0}}};
+  const auto r = passby_at_receiver({g}, train, kSpeed, paths, receiver_at(kDistance), one_band());
+  const double Tp = length / kSpeed;
+  const PassbyGeometry geometry{kDistance, kSpeed, Tp};
+  // Eq. 8 with sigma = 1, A = 1 m^2: <p^2> = (rho c)^2 <v^2> / (4 d V T) = rho c W / (4 d V T).
+  const double eq8 = line_source_passby_mean_square(1.0, rho_c(), 1.0, per_metre * L / rho_c(), geometry);
+  EXPECT_NEAR(db(r.exposure_Pa2s[0] / Tp / eq8), 0.0, 0.005);
+  LineSourceProfile profile{L, {per_metre}};
+  const double eq7 = line_source_passby_mean_square_direct(profile, rho_c(), geometry);
+  std::printf("line source: exposure vs eq. 8 %.2e dB, L_peq,Tp vs eq. 7 %.2e dB\n",
+              db(r.exposure_Pa2s[0] / Tp / eq8), db(r.Leq_Tp_p2[0] / eq7));
+  EXPECT_NEAR(db(r.Leq_Tp_p2[0] / eq7), 0.0, 0.005);
+}
+
 TEST(TrainPassby, TelOfIdenticalWheelsGrowsAsTenLgN) {
   TrainOptions o;
   o.cars = 3;
