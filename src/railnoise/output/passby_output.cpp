@@ -52,8 +52,8 @@ std::string passby_spectra_csv(const acoustics::TrainPassby& p) {
 
 std::string passby_history_csv(const acoustics::TrainPassby& p) {
   std::string out = fmt::format("# train pass-by A-weighted level history, frames of {:.3f} ms; t = 0 when the front "
-                                "passes the receiver, t = {:.6f} s when the rear does; LpA: the frame's level, LpAF: "
-                                "Fast-weighted (tau = 0.125 s)\n",
+                                "passes the receiver, t = {:.6f} s when the rear does; t_s: the frame centre; LpA: the frame's level, LpAF: "
+                                "Fast-weighted (tau = 0.125 s) at the frame's end\n",
                                 1e3 * p.frame_s, p.Tp_s);
   out += "receiver,model,t_s,LpA_dBA,LpAF_dBA\n";
   for (const auto& r : p.receivers)
