@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "railnoise/acoustics/sound_model.hpp"
+#include "railnoise/acoustics/train_passby.hpp"
 #include "railnoise/config/case.hpp"
 #include "railnoise/dynamics/frf.hpp"
 #include "railnoise/dynamics/interaction.hpp"
@@ -80,6 +81,7 @@ struct RunResult {
   std::optional<field::VibrationField> field;                   // computed when there is sound
   std::optional<acoustics::SoundResult> sound;                  // sound.enabled (always in frequency)
   std::optional<acoustics::SoundResult> sound_without_defects;  // sound.compare_without_flats
+  std::optional<acoustics::TrainPassby> passby;                 // train.enabled
   std::vector<std::string> warnings;                            // the model's, then the sound stage's
   double wall_time_s = 0;                                       // the whole run
   const config::Case& resolved() const { return model.resolved; }
@@ -97,6 +99,19 @@ RunResult run_with_spectra(const config::Case& c, const RunOptions& options, std
 RunResult run_built(Model model, const RunOptions& options, std::optional<CaseSpectra>* spectra,
                     std::chrono::steady_clock::time_point started);
 
+// The train pass-by (train.enabled, issue 13): one wheel revolution of each wheel state, the
+// window of revolution_window(), from the run with the case's flats and (where some axle has none)
+// the run without them; the train of the case assembled from them at the case's receivers.
+acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionResult& with_flats,
+                                    const dynamics::InteractionResult* without_flats);
+// The third-octave bands of the pass-by (those of a field of one revolution's duration).
+signal::BandSet passby_bands(const Model& m);
+// Whether the pass-by needs the run without the flats (train.enabled and the case has flats: for
+// the axles without flats and for the same train without any, model "efficiency_without_flats").
+bool passby_needs_run_without_flats(const config::Case& c);
+// The note on the baseline of a comparison "with vs without flats" (which roughness it keeps).
+std::string without_flats_baseline_note(const config::Case& c);
+
 // The results folder: --out, else output.directory, else results/<name>.
 std::string results_directory(const config::Case& c, const std::string& out_option = "");
 // Writes the run's files into dir and returns their names, in the order written. The folder is
@@ -107,9 +122,15 @@ std::vector<std::string> write(const RunResult& r, const std::string& dir, bool 
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                                const acoustics::SoundResult* sound_without_defects, const std::string& dir,
                                bool single_thread = false);
+// The same with the train pass-by (passby.csv, passby_spectra.csv, passby_history.csv).
+std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
+                               const acoustics::SoundResult* sound_without_defects,
+                               const acoustics::TrainPassby* passby, const std::string& dir,
+                               bool single_thread = false);
 // summary.json of a run, as written.
 std::string summary_json(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
-                         const acoustics::SoundResult* sound_without_defects);
+                         const acoustics::SoundResult* sound_without_defects,
+                         const acoustics::TrainPassby* passby = nullptr);
 
 // The case at each speed of run.speeds (sound must be enabled): each run's results into
 // <dir>/speed_<V>kmh/, then speed_study.csv, speed_study_fits.csv and speed_study.json into dir

@@ -54,6 +54,16 @@ void sound_figures(const json& j, Figures& f) {
   if (s.contains("total_sound_power_W")) add(f, "total_sound_power_W", s["total_sound_power_W"]);
 }
 
+// The train pass-by (ISO 3095 quantities per receiver and model, e.g. efficiency_without_flats).
+void passby_figures(const json& j, Figures& f) {
+  if (!j.contains("passby") || !j["passby"].contains("receivers")) return;
+  for (const auto& r : j["passby"]["receivers"]) {
+    const std::string where = fmt::format("{}/{}", r.value("receiver", ""), r.value("model", ""));
+    for (const char* q : {"LpAeq_Tp_dBA", "TEL_dBA", "LAE_dBA", "LpAFmax_dBA"})
+      if (r.contains(q)) add(f, fmt::format("passby_{}[{}]", q, where), r[q]);
+  }
+}
+
 void spectra_figures(const json& j, Figures& f) {
   if (!j.contains("spectra") || !j["spectra"].contains("overall_dB")) return;
   for (const auto& [signal, level] : j["spectra"]["overall_dB"].items()) add(f, signal + "_overall_dB", level);
@@ -117,6 +127,7 @@ Figures summary_figures(const std::string& text, const std::string& file) {
   Figures f;
   wheel_figures(j, f);
   sound_figures(j, f);
+  passby_figures(j, f);
   spectra_figures(j, f);
   return f;
 }

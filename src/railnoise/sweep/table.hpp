@@ -20,7 +20,8 @@ namespace railnoise::sweep {
 
 // The scalar figures of one run's summary.json, in a fixed order: per wheel the peak, minimum
 // and static contact force and the contact-loss time; per receiver and model L_Aeq (total and by
-// component) and L_AFmax; the overall band levels of the time-domain signals; the frequency
+// component) and L_AFmax; the train pass-by's L_pAeq,Tp, TEL, L_AE and L_pAFmax per receiver
+// and model ("passby_TEL_dBA[iso3095_7.5m_1.2m/efficiency]"); the overall band levels of the time-domain signals; the frequency
 // domain's summed levels. Names carry the unit: "LAeq_dBA[iso3095_7.5m_1.2m/efficiency]".
 using Figures = std::vector<std::pair<std::string, double>>;
 Figures summary_figures(const std::string& summary_json_text, const std::string& file);
