@@ -125,6 +125,20 @@ void expect_tidy(const std::string& csv, const std::string& name) {
   EXPECT_GE(rows, 2u) << name;
 }
 
+// `railnoise sweep STUDY --out OUT --jobs 1` in a child process (output to /dev/null); its pid.
+pid_t start_sweep(const fs::path& study, const fs::path& out) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int devnull = open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    execl(RAILNOISE_BINARY, RAILNOISE_BINARY, "sweep", study.c_str(), "--out", out.c_str(), "--jobs", "1",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
 // summary.json without the wall times (the one thing that differs between two runs).
 nlohmann::json summary_without_times(const fs::path& p) {
   auto j = nlohmann::json::parse(read_text(p));
@@ -177,16 +191,8 @@ TEST(SweepCli, KilledAgainAndAgainTheResumedSweepEqualsAnUninterruptedOne) {
   // SIGKILL at fixed, uneven moments (ms): inside a point's run, while it writes, between points.
   int kills = 0;
   for (int delay_ms : {150, 380, 90, 620, 260, 510}) {
-    const pid_t pid = fork();
+    const pid_t pid = start_sweep(study, out);
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      const int devnull = open("/dev/null", O_WRONLY);
-      dup2(devnull, 1);
-      dup2(devnull, 2);
-      execl(RAILNOISE_BINARY, RAILNOISE_BINARY, "sweep", study.c_str(), "--out", out.c_str(), "--jobs", "1",
-            static_cast<char*>(nullptr));
-      _exit(127);
-    }
     std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
     kills += kill(pid, SIGKILL) == 0;
     int status = 0;
@@ -223,16 +229,8 @@ TEST(SweepCli, DamagedOrChangedPointsRunAgain) {
 TEST(SweepCli, TwoSweepsIntoOneFolderRefuse) {
   const fs::path d = fresh_dir("two");
   const fs::path study = write_study(d, "8 m", R"(["60 km/h", "80 km/h"])");
-  const pid_t pid = fork();
+  const pid_t pid = start_sweep(study, d / "s");
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int devnull = open("/dev/null", O_WRONLY);
-    dup2(devnull, 1);
-    dup2(devnull, 2);
-    execl(RAILNOISE_BINARY, RAILNOISE_BINARY, "sweep", study.c_str(), "--out", (d / "s").c_str(), "--jobs", "1",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // Wait until the first sweep holds its folder (its points folder exists), then start a second.
   for (int i = 0; i < 200 && !fs::exists(d / "s" / "points"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   const auto second = run_railnoise({"sweep", study.string(), "--out", (d / "s").string()});

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "railnoise/analysis/analyze.hpp"
+#include "railnoise/analysis/input_rules.hpp"
 
 #include <fmt/format.h>
 
@@ -24,15 +25,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-[[noreturn]] void fail(const std::string& path, const std::string& rule, const std::string& key = "",
-                       const std::string& value = "") {
-  throw InputError(Diagnostic{path, 0, 0, key, value, rule});
-}
+using detail::fail;
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using detail::lower;
 
 bool is_time_name(const std::string& name) {
   std::string n = lower(name);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `railnoise compare`: the kind, the pairs of signals and the figures (compare.hpp, docs/compare.md).
 #include "railnoise/analysis/compare.hpp"
+#include "railnoise/analysis/input_rules.hpp"
 
 #include <fmt/format.h>
 
@@ -26,15 +27,9 @@ using namespace compare_detail;
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& rule, const std::string& key = "",
-                       const std::string& value = "") {
-  throw InputError(Diagnostic{path, 0, 0, key, value, rule});
-}
+using detail::fail;
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using detail::lower;
 
 bool has(const std::string& text, const char* part) { return lower(text).find(part) != std::string::npos; }
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "railnoise/analysis/compare.hpp"
+#include "railnoise/analysis/input_rules.hpp"
 #include "railnoise/analysis/compare_inputs.hpp"
 #include "railnoise/analysis/wav.hpp"
 #include "railnoise/core/error.hpp"
@@ -18,10 +19,7 @@ namespace railnoise::analysis {
 namespace compare_detail {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& rule, const std::string& key = "",
-                       const std::string& value = "") {
-  throw InputError(Diagnostic{path, 0, 0, key, value, rule});
-}
+using detail::fail;
 
 // |H| of the run in the measured quantity: inertance ω²|α|, mobility ω|α|, receptance |α|.
 double run_frf_value(FrfQuantity q, double f, double receptance_abs) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "railnoise/analysis/compare_inputs.hpp"
+#include "railnoise/analysis/input_rules.hpp"
 
 #include <fmt/format.h>
 
@@ -30,10 +31,7 @@ namespace {
   throw InputError(Diagnostic{path, line, 0, key, value, rule});
 }
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using detail::lower;
 
 std::string trim(const std::string& s) {
   const auto a = s.find_first_not_of(" \t\r\"");

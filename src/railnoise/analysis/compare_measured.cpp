@@ -9,6 +9,7 @@
 #include <set>
 
 #include "railnoise/analysis/compare_inputs.hpp"
+#include "railnoise/analysis/input_rules.hpp"
 #include "railnoise/core/csv.hpp"
 #include "railnoise/core/error.hpp"
 
@@ -16,15 +17,9 @@ namespace railnoise::analysis::compare_detail {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& rule, const std::string& key = "",
-                       const std::string& value = "") {
-  throw InputError(Diagnostic{path, 0, 0, key, value, rule});
-}
+using detail::fail;
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using detail::lower;
 
 // Lower-case name without a unit suffix ("H_re [m/s2/N]" → "h_re").
 std::string bare(const std::string& name) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "railnoise/analysis/compare.hpp"
+#include "railnoise/analysis/input_rules.hpp"
 #include "railnoise/analysis/compare_inputs.hpp"
 #include "railnoise/analysis/wav.hpp"
 #include "railnoise/core/error.hpp"
@@ -24,10 +25,7 @@ namespace fs = std::filesystem;
 namespace compare_detail {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& rule, const std::string& key = "",
-                       const std::string& value = "") {
-  throw InputError(Diagnostic{path, 0, 0, key, value, rule});
-}
+using detail::fail;
 
 bool is_wav_series(const TimeSeries& s) { return s.format.starts_with("WAV"); }
 
