@@ -29,10 +29,11 @@ test: build
 # there. Left out: the memory estimate against the measured peak (the sanitizers' shadow memory
 # inflates the peak), the regression figures (compared to 1e-9 for the default build's floating
 # point, which -O1 without -march=native does not reproduce), the two slowest studies (3 and
-# 2 minutes under the sanitizers), the 80-point Monte-Carlo sweep (its 16 and 64 seeds) and the
+# 2 minutes under the sanitizers), the 80-point Monte-Carlo sweep (its 16 and 64 seeds), the bundled
+# number-of-flats study and the
 # sweep over real MPI ranks (OpenMPI's own allocations at exit are reported as leaks by LSan).
 SANITIZE_DIR ?= build-sanitize
-SANITIZE_EXCLUDE ?= TheMemoryEstimateBoundsThePeak|PipelineRegression|BandsAgreeWithin1dBAveragedOverSeeds|TendsToContinuousEBForCloseSoftSupports|MpiRanksGiveTheSerialTable|MonteCarloMeanOf16Seeds
+SANITIZE_EXCLUDE ?= TheMemoryEstimateBoundsThePeak|PipelineRegression|BandsAgreeWithin1dBAveragedOverSeeds|TendsToContinuousEBForCloseSoftSupports|MpiRanksGiveTheSerialTable|MonteCarloMeanOf16Seeds|NumberOfFlatsStudy
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
 	  -DRAILNOISE_SANITIZE=ON -DRAILNOISE_BUILD_BENCH=OFF -DRAILNOISE_NATIVE=OFF >/dev/null

@@ -12,8 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -427,5 +429,35 @@ TEST(SweepCli, SpeedStudyEqualsTheSweepOfRunSpeed) {
     EXPECT_EQ(summary_without_times(d / "study" / folders[i] / "summary.json"),
               summary_without_times(d / "sweep" / "points" / fmt::format("point_{:04d}", i + 1) / "summary.json"))
         << folders[i];
+  fs::remove_all(d);
+}
+
+// A bundled study as shipped: seed 001's number of flats on the wagon's pass-by. n equal impacts
+// per revolution, each dying out before the next, add energetically: L(n) = L(1) + 10 lg n.
+TEST(SweepCli, NumberOfFlatsStudyAddsTheImpactsEnergetically) {
+  const fs::path d = fresh_dir("number-of-flats");
+  const auto r = run_railnoise({"sweep", "number_of_flats", "--out", (d / "s").string(), "--quiet"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  std::istringstream in(read_text(d / "s" / "sweep.csv"));
+  std::string header;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  const auto col = std::find(names.begin(), names.end(), "passby_LpAeq_Tp_dBA[iso3095_7.5m_1.2m/efficiency]");
+  ASSERT_NE(col, names.end()) << header;
+  std::vector<double> L;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    L.push_back(std::stod(cells[static_cast<std::size_t>(col - names.begin())]));
+  }
+  ASSERT_EQ(L.size(), 4u);
+  for (int n = 2; n <= 4; ++n) {
+    EXPECT_GT(L[n - 1], L[n - 2]) << n << " flats";  // seed 001 §5.3: louder with more flats
+    EXPECT_NEAR(L[n - 1] - L[0], 10 * std::log10(n), 1.0) << n << " flats";
+  }
+  std::printf("pass-by L_pAeq,Tp for 1..4 flats: %.2f %.2f %.2f %.2f dB(A)\n", L[0], L[1], L[2], L[3]);
   fs::remove_all(d);
 }
