@@ -64,7 +64,7 @@ def test_speed_study(repo_root, tmp_path):
 
 
 def test_examples_have_a_docstring_and_a_main_guard(repo_root):
-    for name in ("flat_length_study.py", "speed_study.py"):
+    for name in ("flat_length_study.py", "speed_study.py", "plot_sweep.py"):
         text = (repo_root / "examples" / "python" / name).read_text(encoding="utf-8")
         assert 'if __name__ == "__main__":' in text, name
         assert re.search(r'^(#.*\n)*"""', text), f"{name}: no module docstring"
@@ -80,3 +80,31 @@ def test_speed_study_time_domain(repo_root, tmp_path):
     assert header[-1] == "peak_kN_wheel1"
     assert [r[0] for r in rows] == ["120", "140", "160", "200"]
     assert all(float(r[-1]) > 56.7 for r in rows)              # above the static wheel load (56.7 kN)
+
+
+def test_plot_sweep(repo_root, tmp_path):
+    # A two-point sweep of the shortened flat case through rn.sweep, then the plot of its table.
+    study = tmp_path / "study.toml"
+    study.write_text(f'''case = "{repo_root / 'cases' / 'wheel_flat_150kmh.toml'}"
+[set]
+"run.travel_distance" = "0.6 m"
+"run.start_position" = "-0.3 m"
+"run.max_frequency" = "3 kHz"
+[[vary]]
+key = "vehicle.flats[0].length"
+values = ["20 mm", "40 mm", "60 mm"]
+[[fit]]
+parameter = "vehicle.flats[0].length"
+unit = "mm"
+''')
+    import railnoise as rn
+    s = rn.sweep(study, directory=tmp_path / "s", jobs=2)
+    assert not s.failed
+    stdout = run_example(repo_root, "plot_sweep.py", tmp_path / "s")
+    assert_png(tmp_path / "s" / "sweep_plot.png")
+    header, rows = table_rows(stdout, "point")
+    assert header[1] == "vehicle.flats[0].length[m]"
+    assert [r[1] for r in rows] == ["0.02", "0.04", "0.06"]
+    assert "y1 = LAeq_dBA[iso3095_7.5m_1.2m/efficiency]" in stdout
+    levels = [float(r[2]) for r in rows]
+    assert levels == sorted(levels)  # longer flat, louder

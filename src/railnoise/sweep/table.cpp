@@ -107,12 +107,14 @@ void fit_group(const FitRequest& req, const std::string& group, const std::vecto
   if (std::set<double>(x.begin(), x.end()).size() < 2) return;
   const std::string unit = req.unit.empty() ? "SI" : req.unit;
   const auto lin = study::fit_line(x, y);
-  out.push_back(Fit{req.parameter, unit, group, figure, "linear", lin.intercept, lin.slope, lin.rms_residual, x.size()});
+  out.push_back(Fit{req.parameter, unit, group, figure, "linear", lin.intercept, lin.slope, lin.rms_residual, x.size(),
+                    req.unit_scale});
   if (*std::min_element(x.begin(), x.end()) <= 0) return;
   std::vector<double> lx;
   for (double v : x) lx.push_back(std::log10(v));
   const auto lg = study::fit_line(lx, y);
-  out.push_back(Fit{req.parameter, unit, group, figure, "log10", lg.intercept, lg.slope, lg.rms_residual, x.size()});
+  out.push_back(Fit{req.parameter, unit, group, figure, "log10", lg.intercept, lg.slope, lg.rms_residual, x.size(),
+                    req.unit_scale});
 }
 
 }  // namespace
@@ -209,12 +211,12 @@ std::vector<Fit> fits(const Study& s, const Table& t) {
 }
 
 std::string fits_csv(const std::vector<Fit>& f) {
-  std::string out = "parameter,parameter_unit,group,figure,model,intercept,slope_per_unit_or_per_decade,"
-                    "rms_residual,points\n";
+  std::string out = "parameter,parameter_unit,parameter_unit_in_si,group,figure,model,intercept,"
+                    "slope_per_unit_or_per_decade,rms_residual,points\n";
   for (const auto& x : f)
-    out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_field(x.parameter), csv_field(x.unit), csv_field(x.group),
-                       csv_field(x.figure), x.model, number(x.intercept), number(x.slope), number(x.rms_residual),
-                       x.points);
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", csv_field(x.parameter), csv_field(x.unit),
+                       number(x.unit_in_si), csv_field(x.group), csv_field(x.figure), x.model, number(x.intercept),
+                       number(x.slope), number(x.rms_residual), x.points);
   return out;
 }
 

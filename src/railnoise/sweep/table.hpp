@@ -47,6 +47,7 @@ struct Fit {
   std::string parameter, unit, group, figure, model;  // model: linear (y = a + b x) | log10 (y = a + k lg x)
   double intercept = 0, slope = 0, rms_residual = 0;
   std::size_t points = 0;
+  double unit_in_si = 1.0;  // SI value of one `unit` (x = x_SI / unit_in_si)
 };
 // The fits the study asks for (every numeric varied key in SI when it names none), within each
 // group of rows whose other inputs are equal (the Monte-Carlo seed is not part of a group: the
