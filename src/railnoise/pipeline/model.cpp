@@ -253,13 +253,19 @@ Model build_located(const Case& input, const std::function<void(double)>& geomet
   if (m.frequency_domain() && (!c.vehicle.flats.empty() || c.track.joint.enabled))
     m.warnings.push_back("run.domain = \"frequency\" is a linear rolling-noise model: the wheel flats and the "
                          "joint are ignored (use the time domain for impacts)");
-  if (!m.frequency_domain()) add_synthesised_roughness(m, x_lo, x_hi);
-  add_wheel_surfaces(m);
-
+  // The running surfaces come after the budget check (synthesising the roughness of a long run
+  // takes seconds: a run that does not fit is refused first); their notes keep their place.
+  const std::size_t surface_notes_at = m.warnings.size();
   const double dt = choose_time_step(m, explicit_scheme);
   build_probes_and_field(m);
   m.estimate = estimate_resources(m, explicit_scheme, dt);
   check_budget(c, m.estimate);
+  const std::vector<std::string> later(m.warnings.begin() + static_cast<std::ptrdiff_t>(surface_notes_at),
+                                       m.warnings.end());
+  m.warnings.resize(surface_notes_at);
+  if (!m.frequency_domain()) add_synthesised_roughness(m, x_lo, x_hi);
+  add_wheel_surfaces(m);
+  m.warnings.insert(m.warnings.end(), later.begin(), later.end());
   build_settings_and_trajectories(m, explicit_scheme, dt, geometry_progress);
   m.interaction.track = m.track.get();
   m.interaction.vehicle = &m.vehicle;
