@@ -391,8 +391,21 @@ int check_sweep(const sweep::Study& study, const std::string& dir) {
   return 0;
 }
 
+// Options that the chosen form of railnoise sweep does not use, named in a warning.
+void warn_unused_sweep_options(const SweepArgs& a) {
+  const char* mode = a.check ? "--check" : !a.emit.empty() ? "--emit" : a.point ? "--point" : nullptr;
+  if (!mode) return;
+  std::vector<std::string> unused;
+  if (a.jobs) unused.push_back("--jobs");
+  if (a.point && std::string(mode) != "--point") unused.push_back("--point");
+  if (!a.emit.empty() && std::string(mode) != "--emit") unused.push_back("--emit");
+  if (!unused.empty()) print_warnings({fmt::format("{} does not use {}", mode, fmt::join(unused, ", "))});
+}
+
 int cmd_sweep(const SweepArgs& a, int& argc, char**& argv) {
   const sweep::Study study = sweep::read_study_file(find_study(a.study), exe_case_folders());
+  warn_unused_sweep_options(a);
+  print_warnings(sweep::unused_study_tables(study, false));
   if (a.check) return check_sweep(study, sweep::sweep_directory(study, a.out));
   const std::string dir = sweep::sweep_directory(study, a.out);
   if (!a.emit.empty()) {
@@ -417,6 +430,7 @@ struct DakotaArgs {
 
 int cmd_dakota(const DakotaArgs& a) {
   const sweep::Study study = sweep::read_study_file(find_study(a.study), exe_case_folders());
+  print_warnings(sweep::unused_study_tables(study, true));
   const auto r = sweep::run_dakota_evaluation(study, a.parameters, a.results, sweep::sweep_directory(study));
   fmt::print("railnoise dakota: evaluation {} ({}) -> {}\n", r.evaluation, r.point_description, a.results);
   return 0;

@@ -327,14 +327,16 @@ def speed_study(case, directory=None, progress=None):
 
 
 class Sweep:
-    """A study's results (railnoise sweep): table (sweep.csv as text), points (id, inputs, status,
-    error), files (the tables written into directory). pandas: pd.read_csv(sweep.directory + "/sweep.csv")."""
+    """A study's results (railnoise sweep): csv (sweep.csv as text), points (id, inputs, status,
+    error, warnings: the run's), warnings (the study's tables railnoise sweep does not use), files
+    (the tables written into directory). pandas: pd.read_csv(sweep.directory + "/sweep.csv")."""
 
     def __init__(self, d):
         self.directory = d["directory"]
         self.csv = d["csv"]
         self.points = d["points"]
         self.files = d["files"]
+        self.warnings = d["warnings"]
 
     @property
     def failed(self):

@@ -586,6 +586,7 @@ py::dict sweep_dict(const sweep::SweepResult& r, const std::string& dir) {
     p["status"] = o.status == sweep::PointOutcome::Status::failed ? "failed"
                   : o.status == sweep::PointOutcome::Status::reused ? "reused" : "ran";
     p["error"] = o.error;
+    p["warnings"] = o.warnings;
     points.append(p);
   }
   d["points"] = points;
@@ -606,7 +607,9 @@ void bind_sweep(py::module_& m) {
           py::gil_scoped_release release;
           r = sweep::run_sweep(study, o);
         }
-        return sweep_dict(r, o.directory);
+        py::dict d = sweep_dict(r, o.directory);
+        d["warnings"] = sweep::unused_study_tables(study, false);
+        return d;
       },
       py::arg("study"), py::arg("directory") = "", py::arg("jobs") = 0);
 }

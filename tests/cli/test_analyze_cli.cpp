@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/railnoise_cli.hpp"
+
 #ifndef RAILNOISE_BINARY
 #error "RAILNOISE_BINARY must give the path of the railnoise executable"
 #endif
@@ -26,30 +28,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct AnalyzeCliResult {
-  int rc = -1;
-  std::string output;  // stdout and stderr
-};
-
-std::string quote_arg(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using AnalyzeCliResult = railnoise::test_support::CliOutput;
 
 AnalyzeCliResult run_railnoise(const std::vector<std::string>& args) {
-  std::string cmd = quote_arg(RAILNOISE_BINARY);
-  for (const auto& a : args) cmd += " " + quote_arg(a);
-  cmd += " 2>&1";
-  AnalyzeCliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return r;
+  return railnoise::test_support::run_railnoise_cli(args);
 }
 
 std::string slurp(const fs::path& p) {

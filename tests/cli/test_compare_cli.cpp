@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "../support/railnoise_cli.hpp"
+
 #ifndef RAILNOISE_BINARY
 #error "RAILNOISE_BINARY must give the path of the railnoise executable"
 #endif
@@ -26,31 +28,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-  int rc = -1;
-  std::string output;  // stdout and stderr
-};
+using CliResult = railnoise::test_support::CliOutput;
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-CliResult railnoise(const std::vector<std::string>& args) {
-  std::string cmd = quoted(RAILNOISE_BINARY);
-  for (const auto& a : args) cmd += " " + quoted(a);
-  cmd += " 2>&1";
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return r;
-}
+CliResult railnoise_cli(const std::vector<std::string>& args) { return railnoise::test_support::run_railnoise_cli(args); }
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("railnoise_compare_cli_" + std::to_string(::getpid())) / name;
@@ -94,7 +74,7 @@ Csv load(const fs::path& p) {
 const fs::path& short_run() {
   static const fs::path dir = [] {
     const fs::path d = scratch("run");
-    const auto r = railnoise({"run", "cases/wheel_flat_150kmh.toml", "--set", "run.travel_distance=\"0.3 m\"", "--set",
+    const auto r = railnoise_cli({"run", "cases/wheel_flat_150kmh.toml", "--set", "run.travel_distance=\"0.3 m\"", "--set",
                               "run.max_frequency=\"3 kHz\"", "--out", d.string(), "--quiet"});
     EXPECT_EQ(r.rc, 0) << r.output;
     return d;
@@ -118,7 +98,7 @@ TEST(CompareCli, RunAgainstItsOwnWheelAccelerationGivesZeroLagZeroAndCorrelation
   const fs::path d = scratch("self");
   export_columns(short_run() / "time_history.csv", "t_s", "wheel_acceleration_m_per_s2[wheel1]", d / "aba.csv",
                  "time_s,axlebox_acceleration_m_per_s2");
-  const auto r = railnoise({"compare", (d / "aba.csv").string(), short_run().string(), "--out", (d / "out").string()});
+  const auto r = railnoise_cli({"compare", (d / "aba.csv").string(), short_run().string(), "--out", (d / "out").string()});
   ASSERT_EQ(r.rc, 0) << r.output;
   EXPECT_NE(r.output.find("(axlebox): 1 pair"), std::string::npos) << r.output;
   for (const char* f : {"compare_bands.csv", "compare_summary.csv", "compare_time.csv", "compare.json"})
@@ -140,14 +120,14 @@ TEST(CompareCli, RunAgainstItsOwnWheelAccelerationGivesZeroLagZeroAndCorrelation
 
 TEST(CompareCli, HammerTestExportedFromFrfCsvGivesZeroDecibelsAndTheSamePeaks) {
   const fs::path d = scratch("frf");
-  const auto f = railnoise({"frf", "cases/wheel_flat_150kmh.toml", "--out", (d / "frf").string()});
+  const auto f = railnoise_cli({"frf", "cases/wheel_flat_150kmh.toml", "--out", (d / "frf").string()});
   ASSERT_EQ(f.rc, 0) << f.output;
   export_columns(d / "frf" / "frf.csv", "f_Hz", "inertance_abs_m_per_s2_per_N", d / "hammer.csv",
                  "f_Hz,inertance_abs_m_per_s2_per_N", "point", "above_sleeper");
-  const auto ambiguous = railnoise({"compare", (d / "hammer.csv").string(), (d / "frf").string(), "--out", (d / "out").string()});
+  const auto ambiguous = railnoise_cli({"compare", (d / "hammer.csv").string(), (d / "frf").string(), "--out", (d / "out").string()});
   EXPECT_EQ(ambiguous.rc, 2);
   EXPECT_NE(ambiguous.output.find("--run-column: has 4 points (above_sleeper, mid_span"), std::string::npos) << ambiguous.output;
-  const auto r = railnoise({"compare", (d / "hammer.csv").string(), (d / "frf").string(), "--run-column", "above_sleeper",
+  const auto r = railnoise_cli({"compare", (d / "hammer.csv").string(), (d / "frf").string(), "--run-column", "above_sleeper",
                             "--out", (d / "out").string()});
   ASSERT_EQ(r.rc, 0) << r.output;
   const Csv b = load(d / "out" / "compare_bands.csv");
@@ -168,11 +148,11 @@ TEST(CompareCli, SoundSpectrumAsMeasuredGivesZeroDecibels) {
       if (row[t.col("model")] == "efficiency" && row[t.col("component")] == "total")
         out << row[t.col("band_nominal_Hz")] << ',' << row[t.col("Lp_dB_re_20uPa")] << '\n';
   }
-  const auto no_model = railnoise({"compare", (d / "mic.csv").string(), short_run().string(), "--out", (d / "out").string()});
+  const auto no_model = railnoise_cli({"compare", (d / "mic.csv").string(), short_run().string(), "--out", (d / "out").string()});
   EXPECT_EQ(no_model.rc, 2);
   EXPECT_NE(no_model.output.find("--model: receiver iso3095_7.5m_1.2m has 2 sound models (efficiency, seed001_passby)"),
             std::string::npos) << no_model.output;
-  const auto r = railnoise({"compare", (d / "mic.csv").string(), short_run().string(), "--model", "efficiency", "--out",
+  const auto r = railnoise_cli({"compare", (d / "mic.csv").string(), short_run().string(), "--model", "efficiency", "--out",
                             (d / "out").string()});
   ASSERT_EQ(r.rc, 0) << r.output;
   const Csv s = load(d / "out" / "compare_summary.csv");
@@ -183,19 +163,19 @@ TEST(CompareCli, SoundSpectrumAsMeasuredGivesZeroDecibels) {
 
 TEST(CompareCli, BadInputExitsWithTwoAndAnUnusableOutputFolderWithFour) {
   const fs::path d = scratch("bad");
-  auto r = railnoise({"compare", (d / "missing.csv").string(), short_run().string()});
+  auto r = railnoise_cli({"compare", (d / "missing.csv").string(), short_run().string()});
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.output.find("missing.csv: no such file"), std::string::npos) << r.output;
-  r = railnoise({"compare", (short_run() / "time_history.csv").string(), short_run().string(), "--kind", "hammer"});
+  r = railnoise_cli({"compare", (short_run() / "time_history.csv").string(), short_run().string(), "--kind", "hammer"});
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.output.find("--kind = hammer: must be frf, axlebox, rail or passby"), std::string::npos) << r.output;
-  r = railnoise({"compare", (short_run() / "time_history.csv").string(), short_run().string(), "--column",
+  r = railnoise_cli({"compare", (short_run() / "time_history.csv").string(), short_run().string(), "--column",
                  "velocity_m_per_s[nowhere]"});
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.output.find("--column = velocity_m_per_s[nowhere]: unknown column"), std::string::npos) << r.output;
   fs::create_directories(d / "mine");
   std::ofstream(d / "mine" / "notes.txt") << "not railnoise's\n";
-  r = railnoise({"compare", (short_run() / "time_history.csv").string(), short_run().string(), "--column",
+  r = railnoise_cli({"compare", (short_run() / "time_history.csv").string(), short_run().string(), "--column",
                  "wheel_acceleration_m_per_s2[wheel1]", "--out", (d / "mine").string()});
   EXPECT_EQ(r.rc, 4) << r.output;
   EXPECT_NE(r.output.find("does not look like a railnoise results folder"), std::string::npos) << r.output;
@@ -206,12 +186,12 @@ TEST(CompareCli, NpyTimeHistoryOfARunReadsAsItsCsv) {
   // The same run written as time_history/*.npy (exact doubles) against its time_history.csv (ten
   // significant digits): the measured column of the same name is taken; differences are round-off.
   const fs::path d = scratch("npy");
-  const auto run = railnoise({"run", "cases/wheel_flat_150kmh.toml", "--set", "run.travel_distance=\"0.3 m\"", "--set",
+  const auto run = railnoise_cli({"run", "cases/wheel_flat_150kmh.toml", "--set", "run.travel_distance=\"0.3 m\"", "--set",
                               "run.max_frequency=\"3 kHz\"", "--set", "output.time_history_format=\"npy\"", "--out",
                               (d / "run").string(), "--quiet"});
   ASSERT_EQ(run.rc, 0) << run.output;
   ASSERT_FALSE(fs::exists(d / "run" / "time_history.csv"));
-  const auto r = railnoise({"compare", (short_run() / "time_history.csv").string(), (d / "run").string(), "--column",
+  const auto r = railnoise_cli({"compare", (short_run() / "time_history.csv").string(), (d / "run").string(), "--column",
                             "rail_velocity_m_per_s[wheel1]", "--out", (d / "out").string()});
   ASSERT_EQ(r.rc, 0) << r.output;
   const Csv s = load(d / "out" / "compare_summary.csv");

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "railnoise/sweep/table.hpp"
+#include "../support/railnoise_cli.hpp"
 
 #ifndef RAILNOISE_BINARY
 #error "RAILNOISE_BINARY must give the path of the railnoise executable"
@@ -37,32 +38,13 @@ namespace {
 
 const std::string kCase = std::string(RAILNOISE_SOURCE_DIR) + "/bench/cases/reference_flat.toml";
 
-struct CliResult {
-  int rc = -1;
-  std::string output;
-};
+using CliResult = railnoise::test_support::CliOutput;
+using railnoise::test_support::shell_quote;
 
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-CliResult shell(const std::string& cmd) {
-  CliResult r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  for (std::size_t n; (n = fread(buf.data(), 1, buf.size(), p)) > 0;) r.output.append(buf.data(), n);
-  const int status = pclose(p);
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return r;
-}
+CliResult shell(const std::string& cmd) { return railnoise::test_support::run_shell(cmd); }
 
 CliResult run_railnoise(const std::vector<std::string>& args, const std::string& prefix = "") {
-  std::string cmd = prefix + quote(RAILNOISE_BINARY);
-  for (const auto& a : args) cmd += " " + quote(a);
-  return shell(cmd);
+  return railnoise::test_support::run_railnoise_cli(args, prefix);
 }
 
 std::string read_text(const fs::path& p) {
@@ -270,11 +252,11 @@ TEST(SweepCli, SlurmArrayScriptsRunTaskByTaskThenCollect) {
   // What Slurm does: each task with its SLURM_ARRAY_TASK_ID (here one after the other), then the
   // collecting job, which reuses all four points.
   for (int task = 1; task <= 4; ++task) {
-    const auto t = shell(fmt::format("SLURM_ARRAY_TASK_ID={} bash {}", task, quote(out + "/sweep.slurm")));
+    const auto t = shell(fmt::format("SLURM_ARRAY_TASK_ID={} bash {}", task, shell_quote(out + "/sweep.slurm")));
     ASSERT_EQ(t.rc, 0) << t.output;
   }
   EXPECT_FALSE(fs::exists(d / "s" / "sweep.csv"));  // tasks write no tables
-  const auto c = shell("bash " + quote(out + "/sweep_collect.slurm"));
+  const auto c = shell("bash " + shell_quote(out + "/sweep_collect.slurm"));
   ASSERT_EQ(c.rc, 0) << c.output;
   EXPECT_NE(c.output.find("0 ran, 4 reused"), std::string::npos) << c.output;
   ASSERT_EQ(run_railnoise({"sweep", study.string(), "--out", (d / "serial").string(), "--quiet"}).rc, 0);
@@ -459,5 +441,23 @@ TEST(SweepCli, NumberOfFlatsStudyAddsTheImpactsEnergetically) {
     EXPECT_NEAR(L[n - 1] - L[0], 10 * std::log10(n), 1.0) << n << " flats";
   }
   std::printf("pass-by L_pAeq,Tp for 1..4 flats: %.2f %.2f %.2f %.2f dB(A)\n", L[0], L[1], L[2], L[3]);
+  fs::remove_all(d);
+}
+
+// No input is silently ignored: the study's tables a command does not use, and the options a form
+// of railnoise sweep does not use, are named in a warning.
+TEST(SweepCli, UnusedTablesAndOptionsAreNamed) {
+  const fs::path d = fresh_dir("unused");
+  write_text(d / "s.toml", "case = \"" + kCase + "\"\n[[vary]]\nkey = \"run.speed\"\nvalues = [\"50 km/h\"]\n"
+                           "[dakota.variables]\nv = { key = \"run.speed\" }\n[dakota.responses]\nr = \"x\"\n");
+  auto r = run_railnoise({"sweep", (d / "s.toml").string(), "--check", "--jobs", "2"});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: --check does not use --jobs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[dakota] is used by railnoise dakota only"), std::string::npos) << r.output;
+  write_text(d / "p.in", "1 variables\n60 v\n1 functions\n1 ASV_1:r\n0 derivative_variables\n"
+                         "0 analysis_components\n1 eval_id\n");
+  r = run_railnoise({"dakota", (d / "s.toml").string(), (d / "p.in").string(), (d / "r.out").string()});
+  EXPECT_NE(r.output.find("railnoise dakota runs the point Dakota gives and does not use [[vary]]"),
+            std::string::npos) << r.output;
   fs::remove_all(d);
 }

@@ -204,16 +204,6 @@ Figures point_figures(const std::string& dir, const Point& p) {
   return summary_figures(read_text(path), path);
 }
 
-std::vector<Row> complete_rows(const Study& s, const std::vector<Point>& points, const std::string& dir) {
-  const std::uint32_t crc = case_crc32(s);
-  std::vector<Row> rows;
-  std::string why;
-  for (const auto& p : points)
-    if (record_matches(record_path(dir, p), point_folder(dir, p), p.id, p.overrides(s), crc, &why))
-      rows.push_back(Row{p, point_figures(dir, p)});
-  return rows;
-}
-
 namespace {
 
 // Which points are complete already (their records match); notes why the others with a record

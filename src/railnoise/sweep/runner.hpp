@@ -70,9 +70,6 @@ SweepResult run_sweep(const Study& s, const SweepOptions& o);
 // job-array tasks run points side by side). The point's figures come back through its summary.
 PointOutcome run_point(const Study& s, const Point& p, const std::string& dir);
 
-// The figures of every complete point (a record that matches), for the tables.
-std::vector<Row> complete_rows(const Study& s, const std::vector<Point>& points, const std::string& dir);
-
 // Reads the figures of one point's summary.json.
 Figures point_figures(const std::string& dir, const Point& p);
 

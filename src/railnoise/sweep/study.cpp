@@ -282,6 +282,7 @@ void Reader::read_sampling(const toml::table& root, Study& s) {
   const toml::table* t = root.get_as<toml::table>("sampling");
   if (!t) return;
   unknown_keys(*t, "sampling.", {"method", "samples", "seed"});
+  s.sampling_given = true;
   s.method = text(*t, "sampling.", "method").value_or("grid");
   if (s.method != "grid" && s.method != "zip" && s.method != "latin_hypercube" && s.method != "random")
     problem(t->get("method"), "sampling.method", "must be grid, zip, latin_hypercube or random");
@@ -447,6 +448,25 @@ Study Reader::read(const std::string& text) {
 
 Study read_study_text(const std::string& text, const std::string& file, const std::vector<std::string>& folders) {
   return Reader(file, folders).read(text);
+}
+
+std::vector<std::string> unused_study_tables(const Study& s, bool dakota) {
+  std::vector<std::string> out;
+  if (!dakota) {
+    if (s.dakota)
+      out.push_back(fmt::format("{}: [dakota] is used by railnoise dakota only; railnoise sweep runs the points of "
+                                "[[vary]] and [monte_carlo]", s.file));
+    return out;
+  }
+  std::vector<std::string> unused;
+  if (!s.varied.empty()) unused.push_back("[[vary]]");
+  if (s.sampling_given) unused.push_back("[sampling]");
+  if (s.monte_carlo) unused.push_back("[monte_carlo]");
+  if (!s.fits.empty()) unused.push_back("[[fit]]");
+  if (!unused.empty())
+    out.push_back(fmt::format("{}: railnoise dakota runs the point Dakota gives and does not use {}", s.file,
+                              fmt::join(unused, ", ")));
+  return out;
 }
 
 Study read_study_file(const std::string& path, const std::vector<std::string>& folders) {

@@ -87,6 +87,7 @@ struct Study {
   std::uint64_t seed = 1;         // of the sampling
   std::optional<MonteCarlo> monte_carlo;
   std::vector<FitRequest> fits;   // empty: every numeric varied key, in SI
+  bool sampling_given = false;    // the file has a [sampling] table
   std::optional<DakotaMap> dakota;
   std::string output_directory;   // output.directory of the study ("" : results/<name>)
 };
@@ -97,5 +98,10 @@ struct Study {
 Study read_study_file(const std::string& path, const std::vector<std::string>& case_folders = {});
 Study read_study_text(const std::string& text, const std::string& file,
                       const std::vector<std::string>& case_folders = {});
+
+// The tables of a study that a command does not use, as warnings that name them: railnoise sweep
+// (dakota = false) does not use [dakota]; railnoise dakota (true) runs the point Dakota gives and
+// uses neither [[vary]], [sampling], [monte_carlo] nor [[fit]].
+std::vector<std::string> unused_study_tables(const Study& s, bool dakota);
 
 }  // namespace railnoise::sweep
