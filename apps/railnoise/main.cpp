@@ -27,6 +27,8 @@
 #include "railnoise/output/results.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
+#include "railnoise/report/report.hpp"
+#include "railnoise/config/units.hpp"
 #include "railnoise/sweep/dakota.hpp"
 #include "railnoise/sweep/runner.hpp"
 #include "railnoise/sweep/slurm.hpp"
@@ -436,6 +438,31 @@ int cmd_dakota(const DakotaArgs& a) {
   return 0;
 }
 
+// railnoise report DIR: rebuilds DIR/report.html from the folder's files (and, with --recursive,
+// the report of every results folder below it: the points of a sweep, the speeds of a study).
+int cmd_report(const std::string& dir, const std::string& lowpass, bool recursive) {
+  report::ReportOptions o;
+  if (!lowpass.empty()) {
+    std::string err;
+    const auto f = units::parse_as(lowpass, units::kFrequency, &err);
+    if (!f || !(*f > 0))
+      throw InputError(Diagnostic{"", 0, 0, "--lowpass", lowpass, f ? "must be > 0 Hz" : err});
+    o.lowpass_Hz = *f;
+  }
+  std::vector<std::string> folders;
+  if (recursive && fs::is_directory(dir))
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+      if (e.is_directory() && (fs::exists(e.path() / "summary.json") || fs::exists(e.path() / "frf_summary.json")))
+        folders.push_back(e.path().string());
+  std::sort(folders.begin(), folders.end());
+  folders.push_back(dir);
+  for (const auto& f : folders) {
+    const auto r = report::write_report(f, o);
+    fmt::print("{}: {} plots, {:.1f} MB ({})\n", r.path, r.plots.size(), static_cast<double>(r.bytes) / 1e6, r.kind);
+  }
+  return 0;
+}
+
 int cmd_cases() {
   for (const auto& d : config::case_folders(exe_case_folders())) {
     if (!fs::is_directory(d)) continue;
@@ -590,6 +617,14 @@ int main(int argc, char** argv) {
   CompareArgs compare_args;
   add_compare_command(app, compare_args);  // railnoise compare
 
+  std::string report_dir, report_lowpass;
+  bool report_recursive = false;
+  auto* report_cmd = app.add_subcommand("report", "rebuild report.html, the plots of a results folder (docs/report.md)");
+  report_cmd->add_option("folder", report_dir, "results folder of run, frf, analyze, compare, sweep or a speed study")
+      ->required();
+  report_cmd->add_option("--lowpass", report_lowpass, "cut-off of the low-passed histories (default \"2 kHz\")");
+  report_cmd->add_flag("--recursive", report_recursive, "also every results folder inside it (sweep points, speeds)");
+
   auto* cases = app.add_subcommand("cases", "list the bundled cases");
   auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");
 
@@ -606,6 +641,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return cmd_sweep(sw, argc, argv);
     if (*dakota_cmd) return cmd_dakota(dk);
     if (app.got_subcommand("compare")) return cmd_compare(compare_args);
+    if (*report_cmd) return cmd_report(report_dir, report_lowpass, report_recursive);
     if (*cases) return cmd_cases();
     if (*fmt_cmd) {
       fmt::print("{}", config::case_format_reference());

@@ -271,6 +271,9 @@ void visit(FieldVisitor& v, OutputOptions& o) {
          "file per column (float64, exact; numpy.load reads it) and columns.json (column name -> file, unit); "
          "both: time_history.csv and time_history/");
   visit_array(v, "probes", o.probes, "extra response points written to the time history");
+  v.boolean("report", o.report,
+            "write report.html: the folder's plots in one self-contained page that opens offline "
+            "(docs/report.md); railnoise report DIR rebuilds it");
 }
 
 void visit(FieldVisitor& v, FrfOptions& o) {

@@ -62,6 +62,7 @@ struct OutputOptions {
   int sample_every = 1;   // write every n-th time step to time_history.csv
   std::string time_history_format = "csv";  // csv | npy (folder time_history/) | both
   std::vector<ProbeOptions> probes;
+  bool report = true;     // report.html (docs/report.md)
 };
 
 struct FrfOptions {

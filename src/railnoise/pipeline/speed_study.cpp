@@ -25,6 +25,7 @@
 #include <thread>
 
 #include "railnoise/output/results.hpp"
+#include "railnoise/report/report.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
 
 namespace railnoise::pipeline {
@@ -396,6 +397,11 @@ study::SpeedStudy run_speed_study(const config::Case& c, const std::string& dir,
     output::write_file_atomic(folder->path() + "/speed_study.csv", study::speed_study_csv(st));
     output::write_file_atomic(folder->path() + "/speed_study_fits.csv", study::speed_study_fits_csv(st));
     output::write_file_atomic(folder->path() + "/speed_study.json", study::speed_study_json(st));
+    if (c.output.report) {
+      report::ReportOptions ro;
+      ro.label = dir;
+      report::write_report(folder->path(), ro);
+    }
     folder->commit();
   }
   return st;

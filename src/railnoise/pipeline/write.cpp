@@ -16,6 +16,7 @@
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/output/time_history.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
+#include "railnoise/report/report.hpp"
 #include "railnoise/signal/levels.hpp"
 
 namespace railnoise::pipeline {
@@ -169,6 +170,18 @@ std::string summary_json(const Model& m, const Solution& s, const acoustics::Sou
   return summary_of(m, s, sound, without, passby, nullptr).dump(2) + "\n";
 }
 
+namespace {
+
+// report.html of a staged folder, naming the folder it becomes.
+std::string write_folder_report(const std::string& staging_dir, const std::string& final_dir) {
+  report::ReportOptions o;
+  o.label = final_dir;
+  report::write_report(staging_dir, o);
+  return "report.html";
+}
+
+}  // namespace
+
 std::vector<std::string> write(const Model& m, const Solution& s, const acoustics::SoundResult* sound,
                                const acoustics::SoundResult* without, const std::string& final_dir,
                                bool single_thread) {
@@ -212,6 +225,7 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
     files.insert(files.end(), written.begin(), written.end());
   }
   files.insert(files.end(), others.begin(), others.end());
+  if (m.resolved.output.report) files.push_back(write_folder_report(dir, final_dir));
   folder.commit();
   return files;
 }
@@ -243,8 +257,10 @@ std::vector<std::string> write_frf(const FrfRun& run, const std::string& final_d
   j["track"] = {{"dofs", r.dofs}, {"element_length_m", r.element_length_m}, {"length_m", r.track_length_m}};
   j["warnings"] = r.warnings;
   output::write_file_atomic(dir + "/frf_summary.json", j.dump(2) + "\n");
+  std::vector<std::string> files = {"frf.csv", "frf_summary.json", "case.resolved.toml"};
+  if (run.resolved.output.report) files.push_back(write_folder_report(dir, final_dir));
   folder.commit();
-  return {"frf.csv", "frf_summary.json", "case.resolved.toml"};
+  return files;
 }
 
 }  // namespace railnoise::pipeline
