@@ -270,6 +270,13 @@ void visit(FieldVisitor& v, OutputOptions& o) {
          "csv: time_history.csv (10 significant digits); npy: the folder time_history/ with one NumPy .npy "
          "file per column (float64, exact; numpy.load reads it) and columns.json (column name -> file, unit); "
          "both: time_history.csv and time_history/");
+  v.text("vtk", o.vtk, {"animation", "bands", "none"},
+         "VTK files for ParaView (docs/vtk.md): bands: vibration.vtu, the rail, sleepers and wheels as a mesh with "
+         "their band RMS velocities; animation: also vibration.pvd, the mesh moving through the run "
+         "(output.vtk_frames frames; time domain only); none: no VTK files. Needs the vibration field "
+         "(sound.enabled or run.domain = \"frequency\")");
+  v.integer("vtk_frames", o.vtk_frames, in_range(2, 1000),
+            "frames of the VTK animation (output.vtk = \"animation\"), spread evenly over the run");
   visit_array(v, "probes", o.probes, "extra response points written to the time history");
 }
 

@@ -273,6 +273,26 @@ std::vector<std::string> unused_train_warnings(const Case& c) {
   return {};
 }
 
+// [output] VTK keys that this run does not use (output.vtk needs the vibration field; the
+// animation needs the time domain's velocity histories).
+std::vector<std::string> unused_vtk_warnings(const Case& c) {
+  auto given = [&](const char* key) { return !c.locate(key).text.empty(); };
+  std::vector<std::string> keys;
+  for (const char* key : {"output.vtk", "output.vtk_frames"})
+    if (given(key)) keys.push_back(key);
+  if (keys.empty()) return {};
+  if (c.run.domain == "time" && !c.sound.enabled && c.output.vtk != "none")
+    return {fmt::format("sound.enabled = false: the run records no vibration field, so no VTK files are written; "
+                        "{} not used (set sound.enabled = true for vibration.vtu)", fmt::join(keys, ", "))};
+  if (!given("output.vtk_frames")) return {};
+  if (c.output.vtk != "animation")
+    return {fmt::format("output.vtk = \"{}\" writes no animation: output.vtk_frames is not used", c.output.vtk)};
+  if (c.run.domain == "frequency")
+    return {"run.domain = \"frequency\" has no velocity histories, so the VTK output is vibration.vtu without "
+            "an animation: output.vtk_frames is not used"};
+  return {};
+}
+
 }  // namespace
 
 double max_height_m(const Profile& profile) {
@@ -312,12 +332,14 @@ std::vector<std::string> unused_input_warnings(const Case& c) {
     if (c.sound.compare_without_flats) unused.push_back("sound.compare_without_flats");
     if (c.train.enabled) unused.push_back("train (the pass-by is assembled from time-domain wheel revolutions)");
     std::vector<std::string> w = unused_train_warnings(c);
+    for (auto& v : unused_vtk_warnings(c)) w.push_back(std::move(v));
     if (!unused.empty())
       w.push_back(fmt::format("run.domain = \"frequency\" ignores these settings of the time-domain engine: {}",
                               fmt::join(unused, ", ")));
     return w;
   }
   std::vector<std::string> w = unused_train_warnings(c);
+  for (auto& v : unused_vtk_warnings(c)) w.push_back(std::move(v));
   if (given("run.threads") && c.run.speeds_m_per_s.empty())
     w.push_back("run.threads is used by a speed study (run.speeds) only: this run is a single one, on one thread");
   if (!c.vehicle.wheel_modes.empty())
