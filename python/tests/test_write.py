@@ -41,7 +41,7 @@ def both(cli, tmp_path_factory, flat_run):
 def test_write_gives_the_cli_files(both):
     files, py_dir, cli_dir = both
     written = sorted(p.name for p in py_dir.iterdir())
-    assert sorted(files) == written
+    assert sorted({f.split("/")[0] for f in files}) == written     # vibration_frames/ holds the frames
     assert written == sorted(p.name for p in cli_dir.iterdir())
     assert {"summary.json", "time_history.csv", "spectra.csv", "case.resolved.toml", "sound.csv"} <= set(written)
     assert "sound_comparison.csv" in written        # compare_without_flats = true
