@@ -182,7 +182,7 @@ def test_write_default_folder_is_results_case_name(flat_run, tmp_path, monkeypat
     files = flat_run.write()
     folder = tmp_path / "results" / "wheel_flat_150kmh"
     assert folder.is_dir()
-    assert sorted(files) == sorted(p.name for p in folder.iterdir())
+    assert sorted(files) == sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
 
 
 def test_short_overrides_are_accepted():
