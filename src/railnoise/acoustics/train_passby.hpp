@@ -108,6 +108,7 @@ struct TrainPassby {
   std::vector<PassbyAtReceiver> receivers;
   std::vector<std::string> notes;     // the assumptions, for the outputs
   std::vector<std::string> warnings;
+  std::vector<WheelRevolution> revolutions;  // [state]: the simulated revolutions (the auralisation's sources)
 };
 
 // The pass-by of the train at every receiver (efficiency model). Each revolution becomes a source

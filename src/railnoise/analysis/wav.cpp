@@ -189,7 +189,7 @@ WavData read_wav(const std::string& path) {
 }
 
 void write_wav(const std::string& path, double sample_rate, const std::vector<std::vector<double>>& channels,
-               int bits, bool is_float) {
+               int bits, bool is_float, const std::string& comment) {
   RAILNOISE_ASSERT(!channels.empty(), "write_wav needs a channel");
   RAILNOISE_ASSERT(is_float ? bits == 32 : (bits == 16 || bits == 24 || bits == 32), "write_wav: unsupported format");
   const std::size_t frames = channels[0].size();
@@ -197,8 +197,19 @@ void write_wav(const std::string& path, double sample_rate, const std::vector<st
   const std::uint16_t bps = static_cast<std::uint16_t>(bits / 8);
   const std::uint32_t data_size = static_cast<std::uint32_t>(frames * nch * bps);
   std::string s;
+  // LIST/INFO/ICMT: the comment with its NUL terminator, padded to an even size.
+  std::string info;
+  if (!comment.empty()) {
+    const std::string text = comment + '\0';
+    info = "LIST";
+    put32(info, static_cast<std::uint32_t>(4 + 8 + text.size() + (text.size() & 1u)));
+    info += "INFOICMT";
+    put32(info, static_cast<std::uint32_t>(text.size()));
+    info += text;
+    if (text.size() & 1u) info += '\0';
+  }
   s += "RIFF";
-  put32(s, 36 + data_size);
+  put32(s, static_cast<std::uint32_t>(36 + data_size + (data_size & 1u) + info.size()));
   s += "WAVEfmt ";
   put32(s, 16);
   put16(s, is_float ? kFloat : kPcm);
@@ -223,6 +234,8 @@ void write_wav(const std::string& path, double sample_rate, const std::vector<st
       const auto v = static_cast<std::int64_t>(q);
       for (int b = 0; b < bps; ++b) s += static_cast<char>((static_cast<std::uint64_t>(v) >> (8 * b)) & 0xFF);
     }
+  if (data_size & 1u) s += '\0';  // chunks are padded to even sizes
+  s += info;
   std::ofstream out(path, std::ios::binary);
   if (!out) throw InputError(Diagnostic{path, 0, 0, "", "", "cannot write this file"});
   out.write(s.data(), static_cast<std::streamsize>(s.size()));

@@ -26,8 +26,10 @@ WavData read_wav(const std::string& path);
 bool looks_like_wav(const std::string& path);
 
 // Writes a PCM (16/24/32 bit) or float (32 bit) WAV file from samples in full-scale units
-// (PCM clipped to [−1, 1)). For tests and for exporting filtered signals.
+// (PCM clipped to [−1, 1)). For tests, for exporting filtered signals and for the auralisation.
+// A non-empty `comment` is written as a LIST/INFO chunk with ICMT (after the samples; readers
+// that do not know it skip it).
 void write_wav(const std::string& path, double sample_rate, const std::vector<std::vector<double>>& channels,
-               int bits_per_sample, bool is_float);
+               int bits_per_sample, bool is_float, const std::string& comment = "");
 
 }  // namespace railnoise::analysis

@@ -271,6 +271,12 @@ void visit(FieldVisitor& v, OutputOptions& o) {
          "file per column (float64, exact; numpy.load reads it) and columns.json (column name -> file, unit); "
          "both: time_history.csv and time_history/");
   visit_array(v, "probes", o.probes, "extra response points written to the time history");
+  v.boolean("passby_wav", o.passby_wav,
+            "write the auralisation: passby.wav (one receiver) or passby_<receiver>.wav, 48 kHz 24-bit PCM, "
+            "calibrated to the reported L_Aeq, and passby_wav.json (docs/auralisation.md)");
+  v.quantity("passby_wav_duration", o.passby_wav_duration_s, kTime, in_range(0.5, 600),
+             "frequency-domain runs: length of the WAV's stationary noise (a time-domain WAV spans the run, or "
+             "with [train] the pass-by time T_p)");
 }
 
 void visit(FieldVisitor& v, FrfOptions& o) {

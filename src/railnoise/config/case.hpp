@@ -62,6 +62,8 @@ struct OutputOptions {
   int sample_every = 1;   // write every n-th time step to time_history.csv
   std::string time_history_format = "csv";  // csv | npy (folder time_history/) | both
   std::vector<ProbeOptions> probes;
+  bool passby_wav = true;                  // the auralisation: passby.wav per receiver (docs/auralisation.md)
+  double passby_wav_duration_s = 10;       // frequency domain: length of the stationary noise
 };
 
 struct FrfOptions {

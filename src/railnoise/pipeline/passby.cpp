@@ -137,6 +137,7 @@ acoustics::TrainPassby train_passby(const Model& m, const dynamics::InteractionR
   const auto bands = passby_bands(m);
   auto p = acoustics::compute_train_passby(revs, layout, source_geometry(m), c.sound, receivers(c), bands,
                                            baseline ? &*baseline : nullptr, "efficiency_without_flats");
+  p.revolutions = std::move(revs);
   if (baseline) p.notes.push_back("model efficiency_without_flats: the same train with no flat on any axle; " +
                                   without_flats_baseline_note(c));
   p.notes.push_back(fmt::format("the simulated revolution: wheel centre from x = {:.4f} to {:.4f} m{} (the same "

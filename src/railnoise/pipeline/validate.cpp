@@ -9,6 +9,7 @@
 
 #include "railnoise/acoustics/bem2d/geometry.hpp"
 #include "railnoise/core/csv.hpp"
+#include "railnoise/pipeline/auralise.hpp"
 #include "railnoise/pipeline/model.hpp"
 
 namespace railnoise::pipeline {
@@ -312,12 +313,14 @@ std::vector<std::string> unused_input_warnings(const Case& c) {
     if (c.sound.compare_without_flats) unused.push_back("sound.compare_without_flats");
     if (c.train.enabled) unused.push_back("train (the pass-by is assembled from time-domain wheel revolutions)");
     std::vector<std::string> w = unused_train_warnings(c);
+    for (auto& x : unused_auralisation_warnings(c)) w.push_back(std::move(x));
     if (!unused.empty())
       w.push_back(fmt::format("run.domain = \"frequency\" ignores these settings of the time-domain engine: {}",
                               fmt::join(unused, ", ")));
     return w;
   }
   std::vector<std::string> w = unused_train_warnings(c);
+  for (auto& x : unused_auralisation_warnings(c)) w.push_back(std::move(x));
   if (given("run.threads") && c.run.speeds_m_per_s.empty())
     w.push_back("run.threads is used by a speed study (run.speeds) only: this run is a single one, on one thread");
   if (!c.vehicle.wheel_modes.empty())

@@ -15,6 +15,7 @@
 #include "railnoise/output/sound_output.hpp"
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/output/time_history.hpp"
+#include "railnoise/pipeline/auralise.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
 #include "railnoise/signal/levels.hpp"
 
@@ -204,6 +205,7 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
     write_sound(m.resolved, sound, nullptr, dir, others);
     others.push_back("case.resolved.toml");
   }
+  for (const auto& f : write_auralisation(m, s, sound, passby, dir)) others.push_back(f);
   output::write_file_atomic(dir + "/summary.json",
                             summary_of(m, s, sound, without, passby, spectra ? &*spectra : nullptr).dump(2) + "\n");
   std::vector<std::string> files = {"summary.json"};
