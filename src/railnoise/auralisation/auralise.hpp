@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Auralisation (issue 15, docs/models.md §11, docs/auralisation.md): the sound pressure at a
+// Auralisation (issue 15, docs/models.md §12, docs/auralisation.md): the sound pressure at a
 // receiver as a 48 kHz signal, from the velocity histories of a run and the sound model's band
 // spectra. Knows neither solver nor case (the pipeline hands in the histories and the results).
 //   run window   a time-domain run without a train: the run's own window at the receiver, each

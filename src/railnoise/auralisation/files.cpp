@@ -55,7 +55,7 @@ nlohmann::json recordings_json(const std::vector<Recording>& recordings, const s
   return {{"sampling_rate_Hz", kWavRate_Hz},
           {"bits_per_sample", kWavBits},
           {"format", "RIFF/WAVE, PCM, mono, one file per receiver"},
-          {"method", "docs/auralisation.md and docs/models.md section 11: the model's band transfer applied to the "
+          {"method", "docs/auralisation.md and docs/models.md section 12: the model's band transfer applied to the "
                      "run's velocity histories, moving sources with Doppler shift and 1/r spreading for a train "
                      "pass-by, equalised to the receiver's band spectrum and scaled to the reported L_Aeq"},
           {"files", list}};

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Signal building blocks of the auralisation (docs/models.md §11): no rails, no case.
+// Signal building blocks of the auralisation (docs/models.md §12): no rails, no case.
 //   * band_gain_curve: a smooth gain over frequency through per-band node gains (log-log
 //     interpolation between band centres, 24 dB/octave roll-off outside the bands);
 //   * filter_sum_resample: y = IDFT[Σ_c H_c(f) X_c(f)] on a grid of another sampling rate (the
