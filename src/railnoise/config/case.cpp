@@ -281,6 +281,12 @@ void visit(FieldVisitor& v, OutputOptions& o) {
   v.boolean("report", o.report,
             "write report.html: the folder's plots in one self-contained page that opens offline "
             "(docs/report.md); railnoise report DIR rebuilds it");
+  v.boolean("passby_wav", o.passby_wav,
+            "write the auralisation: passby.wav (one receiver) or passby_<receiver>.wav, 48 kHz 24-bit PCM, "
+            "calibrated to the reported L_Aeq, and passby_wav.json (docs/auralisation.md)");
+  v.quantity("passby_wav_duration", o.passby_wav_duration_s, kTime, in_range(0.5, 600),
+             "frequency-domain runs: length of the WAV's stationary noise (a time-domain WAV spans the run, or "
+             "with [train] the pass-by time T_p)");
 }
 
 void visit(FieldVisitor& v, FrfOptions& o) {

@@ -65,6 +65,8 @@ struct OutputOptions {
   int vtk_frames = 50;            // frames of the animation (vibration.pvd)
   std::vector<ProbeOptions> probes;
   bool report = true;     // report.html (docs/report.md)
+  bool passby_wav = true;                  // the auralisation: passby.wav per receiver (docs/auralisation.md)
+  double passby_wav_duration_s = 10;       // frequency domain: length of the stationary noise
 };
 
 struct FrfOptions {
