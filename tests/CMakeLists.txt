@@ -34,3 +34,13 @@ add_test(NAME source_rules.function_length_apps
          COMMAND ${Python3_EXECUTABLE} ${RULES}/check_function_length.py ${PROJECT_SOURCE_DIR}/apps 80)
 add_test(NAME source_rules.function_length_self_test
          COMMAND ${Python3_EXECUTABLE} ${RULES}/check_function_length.py --self-test)
+
+# report.html in a real browser (headless Chromium from scripts/install-deps.sh): every bundled
+# case and every other kind of results folder; exit 77 (skipped) where no Chromium is installed.
+if(TARGET railnoise)
+  add_test(NAME report.browser
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.py
+                   --railnoise $<TARGET_FILE:railnoise>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(report.browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()

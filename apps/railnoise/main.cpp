@@ -317,7 +317,7 @@ void print_sweep_warnings(const sweep::SweepResult& r) {
   }
 }
 
-int report_sweep(const sweep::SweepResult& r, const std::string& dir) {
+int report_sweep(const sweep::SweepResult& r, const std::string& dir, const sweep::Study& study) {
   std::size_t ran = 0, reused = 0;
   for (const auto& o : r.outcomes) {
     ran += o.status == sweep::PointOutcome::Status::ran;
@@ -332,6 +332,9 @@ int report_sweep(const sweep::SweepResult& r, const std::string& dir) {
   print_sweep_warnings(r);
   fmt::print("sweep: {} point(s): {} ran, {} reused, {} failed; results in {}/ ({}, points/)\n", r.points.size(), ran,
              reused, r.failed(), dir, fmt::join(r.files, ", "));
+  if (!study.point_output_defaults.empty())
+    fmt::print("sweep: the points have no report.html, VTK or WAV files ({} off in every point; ask for them in the "
+               "study's [set], e.g. output.report = true)\n", fmt::join(study.point_output_defaults, ", "));
   if (!r.failed()) return 0;
   for (const auto& o : r.outcomes)
     if (o.status == sweep::PointOutcome::Status::failed) fmt::print(stderr, "railnoise: {}\n", o.error);
@@ -363,7 +366,7 @@ int mpi_sweep(const sweep::Study& study, sweep::SweepOptions o, int& argc, char*
                                        o.jobs ? "; --jobs is not used under MPI" : ""));
   o.scheduler = sweep::mpi::manager(session, o.message);
   try {
-    return report_sweep(sweep::run_sweep(study, o), o.directory);
+    return report_sweep(sweep::run_sweep(study, o), o.directory, study);
   } catch (...) {
     sweep::mpi::release_workers(session);
     throw;
@@ -423,7 +426,7 @@ int cmd_sweep(const SweepArgs& a, int& argc, char**& argv) {
 #ifdef RAILNOISE_HAVE_MPI
   if (sweep::mpi::launched() && !a.point) return mpi_sweep(study, o, argc, argv);
 #endif
-  return report_sweep(sweep::run_sweep(study, o), dir);
+  return report_sweep(sweep::run_sweep(study, o), dir, study);
 }
 
 struct DakotaArgs {

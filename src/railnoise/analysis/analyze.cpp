@@ -16,6 +16,7 @@
 #include "railnoise/core/error.hpp"
 #include "railnoise/output/results.hpp"
 #include "railnoise/signal/filters.hpp"
+#include "railnoise/report/report.hpp"
 
 namespace railnoise::analysis {
 
@@ -462,8 +463,11 @@ std::vector<std::string> write_analysis(const std::string& final_dir, const Anal
     output::write_file_atomic(dir + "/wavelet.csv", wavelet_csv(a));
     files.push_back("wavelet.csv");
   }
-  files.push_back("summary.json");
+  files.insert(files.end(), {"summary.json", "report.html"});
   output::write_file_atomic(dir + "/summary.json", analysis_summary(a, files).dump(2) + "\n");
+  report::ReportOptions ro;
+  ro.label = final_dir;
+  report::write_report(dir, ro);
   folder.commit();
   return files;
 }

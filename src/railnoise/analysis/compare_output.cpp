@@ -9,6 +9,7 @@
 #include "railnoise/analysis/compare.hpp"
 #include "railnoise/output/folder_lock.hpp"
 #include "railnoise/output/results.hpp"
+#include "railnoise/report/report.hpp"
 
 namespace railnoise::analysis {
 
@@ -227,8 +228,11 @@ std::vector<std::string> write_comparison(const std::string& final_dir, const Co
     output::write_file_atomic(dir + "/compare_time.csv", compare_time_csv(c));
     files.push_back("compare_time.csv");
   }
-  files.push_back("compare.json");
+  files.insert(files.end(), {"compare.json", "report.html"});
   output::write_file_atomic(dir + "/compare.json", compare_json(c, files).dump(2) + "\n");
+  report::ReportOptions ro;
+  ro.label = final_dir;
+  report::write_report(dir, ro);
   folder.commit();
   return files;
 }

@@ -3,6 +3,7 @@
 // the contact force, the band spectra, the sound per receiver with its components, the pass-by.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -280,7 +281,8 @@ Section sound_section(const std::string& dir) {
     LineOptions lo;
     lo.series_title = "receiver";
     lo.interpolate = "step";
-    s.plots.push_back({"level_history", "A-weighted level history of the run", caption_of(t),
+    if (!values.empty())  // a frequency-domain run has no level history (the file has its header only)
+      s.plots.push_back({"level_history", "A-weighted level history of the run", caption_of(t),
                        line_chart(std::move(values), {"time (s)"}, {"L_pA (dB(A) re 20 µPa)"}, lo)});
   }
   return s;
@@ -367,7 +369,9 @@ Section frequency_section(const json& summary) {
     for (const auto& [key, name] : keys)
       if (f.contains(key))
         for (std::size_t i = 0; i < centres.size() && i < f[key].size(); ++i)
-          values.push_back({{"x", centres[i]}, {"y", f[key][i].is_number() ? f[key][i] : json(nullptr)}, {"s", name}});
+          values.push_back({{"x", significant(centres[i], 6)},
+                            {"y", f[key][i].is_number() ? number_or_null(f[key][i].get<double>()) : json(nullptr)},
+                            {"s", name}});
     return values;
   };
   LineOptions lo;
@@ -393,12 +397,50 @@ Section frequency_section(const json& summary) {
   return s;
 }
 
+// The auralisation (an audio player per WAV, which opens the file beside the report) and the
+// VTK files for ParaView.
+Section media_section(const std::string& dir) {
+  Section s{"listen", "Listen, and view in ParaView", "", {}};
+  std::vector<std::string> wavs, vtk;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".wav") wavs.push_back(name);
+    if (e.path().extension() == ".vtu" || e.path().extension() == ".pvd") vtk.push_back(name);
+  }
+  std::sort(wavs.begin(), wavs.end());
+  std::sort(vtk.begin(), vtk.end());
+  json listed = json::array();
+  if (exists(dir + "/passby_wav.json")) listed = read_json(dir + "/passby_wav.json").value("files", json::array());
+  for (const auto& w : wavs) {
+    std::string about;
+    for (const auto& f : listed)
+      if (f.value("file", "") == w)
+        about = fmt::format(" — {}, {}, {:.2f} s, L<sub>Aeq</sub> {:.1f} dB(A), peak {:.1f} dBFS; <code>{}</code>",
+                            escape_html(f.value("receiver", "")), escape_html(f.value("kind", "")),
+                            f.value("duration_s", 0.0), f.value("LAeq_dB", 0.0), f.value("peak_dBFS", 0.0),
+                            escape_html(f.value("analyze", "")));
+    s.html += fmt::format("<p>{0}{1}<br><audio controls preload=\"none\" src=\"{0}\"></audio></p>\n", escape_html(w), about);
+  }
+  if (!wavs.empty())
+    s.html += "<p class=\"caption\">The WAV files (48 kHz, 24-bit) are calibrated to the reported L_Aeq "
+              "(docs/auralisation.md); they play from the files beside this report.</p>";
+  if (!vtk.empty()) {
+    std::string list;
+    for (const auto& v : vtk) list += (list.empty() ? "" : ", ") + escape_html(v);
+    s.html += "<p>For ParaView: " + list +
+              " (the rail, sleepers and wheels with their band RMS velocity; the .pvd is the animation; "
+              "docs/vtk.md).</p>";
+  }
+  return s;
+}
+
 }  // namespace
 
 std::vector<Section> run_sections(const std::string& dir, const json& summary, const ReportOptions& o) {
   std::vector<Section> out = {case_section(dir, summary),   history_section(dir, summary, o), frequency_section(summary),
                               spectra_section(dir),
-                              sound_section(dir),            passby_section(dir),              comparison_section(dir)};
+                              sound_section(dir),            passby_section(dir),              comparison_section(dir),
+                              media_section(dir)};
   std::erase_if(out, [](const Section& s) { return s.plots.empty() && s.html.empty(); });
   return out;
 }

@@ -24,6 +24,7 @@
 #include "railnoise/config/case_io.hpp"
 #include "railnoise/output/folder_lock.hpp"
 #include "railnoise/output/results.hpp"
+#include "railnoise/report/report.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
 #include "railnoise/sweep/record.hpp"
 
@@ -254,6 +255,8 @@ void write_tables(const Study& s, const std::string& dir, SweepResult& r, std::u
   }
   output::write_file_atomic(dir + "/sweep_manifest.json", manifest_json(s, dir, r.points, r.outcomes, crc).dump(2) + "\n");
   r.files.push_back("sweep_manifest.json");
+  report::write_report(dir);
+  r.files.push_back("report.html");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -68,6 +69,7 @@ class Reader {
                                       std::int64_t lo, std::int64_t hi);
 
   void read_case(const toml::table& root, Study& s);
+  void add_point_output_defaults(Study& s);
   void read_fixed(const toml::table& t, const std::string& prefix, Study& s);
   void read_varied(const toml::table& t, const std::string& where, Study& s);
   void read_values(const toml::table& t, const std::string& where, const KeyInfo& info, Varied& v);
@@ -118,6 +120,32 @@ std::optional<std::int64_t> Reader::integer(const toml::table& t, const std::str
     return std::nullopt;
   }
   return v;
+}
+
+// The points of a sweep write their tables and summaries but not the large extras of a run
+// (report.html, the VTK animation, the WAV: about 7 MB a point, 700 MB for 100 points). The
+// sweep's own folder has the study's report; the study's [set] or the base case can ask for them
+// (output.report = true, ...), and the keys left at these values are listed in
+// Study::point_output_defaults (the sweep says so).
+void Reader::add_point_output_defaults(Study& s) {
+  static const std::pair<const char*, const char*> kDefaults[] = {
+      {"output.report", "false"}, {"output.vtk", "\"none\""}, {"output.passby_wav", "false"}};
+  if (s.case_file.empty()) return;
+  std::map<std::string, config::SourceLocation> set_in_case;
+  try {
+    set_in_case = config::read_case_file(s.case_file, {}).sources;
+  } catch (const std::exception&) {
+    return;  // the base case's own problems are reported when its points are checked
+  }
+  auto named = [](const std::vector<std::string>& list, const std::string& key) {
+    return std::any_of(list.begin(), list.end(), [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; });
+  };
+  for (const auto& [key, value] : kDefaults) {
+    const bool varied = std::any_of(s.varied.begin(), s.varied.end(), [&](const auto& v) { return v.key == key; });
+    if (varied || named(s.fixed, key) || set_in_case.count(key)) continue;
+    s.fixed.insert(s.fixed.begin(), std::string(key) + "=" + value);
+    s.point_output_defaults.push_back(key);
+  }
 }
 
 void Reader::read_case(const toml::table& root, Study& s) {
@@ -439,6 +467,7 @@ Study Reader::read(const std::string& text) {
   read_monte_carlo(root, s);
   read_fits(root, s);
   read_dakota(root, s);
+  add_point_output_defaults(s);
   check_together(root, s);
   if (!problems_.empty()) throw InputError(problems_);
   return s;

@@ -81,6 +81,7 @@ struct Study {
   std::string case_argument;      // as written: path relative to the study file, or bundled name
   std::string case_file;          // resolved path of the base case
   std::vector<std::string> fixed; // overrides of every point, "key=value"
+  std::vector<std::string> point_output_defaults;  // output keys the sweep turned off in its points (study.cpp)
   std::vector<Varied> varied;
   std::string method = "grid";    // grid | zip | latin_hypercube | random
   int samples = 0;                // latin_hypercube / random
