@@ -443,7 +443,23 @@ int cmd_dakota(const DakotaArgs& a) {
 
 // railnoise report DIR: rebuilds DIR/report.html from the folder's files (and, with --recursive,
 // the report of every results folder below it: the points of a sweep, the speeds of a study).
-int cmd_report(const std::string& dir, const std::string& lowpass, bool recursive) {
+struct ReportArgs {
+  std::string dir, lowpass;
+  bool recursive = false;
+};
+
+CLI::App* add_report_command(CLI::App& app, ReportArgs& a) {
+  auto* cmd = app.add_subcommand("report", "rebuild report.html, the plots of a results folder (docs/report.md)");
+  cmd->add_option("folder", a.dir, "results folder of run, frf, analyze, compare, sweep or a speed study")->required();
+  cmd->add_option("--lowpass", a.lowpass, "cut-off of the low-passed histories (default \"2 kHz\")");
+  cmd->add_flag("--recursive", a.recursive, "also every results folder inside it (sweep points, speeds)");
+  return cmd;
+}
+
+int cmd_report(const ReportArgs& a) {
+  const std::string& dir = a.dir;
+  const std::string& lowpass = a.lowpass;
+  const bool recursive = a.recursive;
   report::ReportOptions o;
   if (!lowpass.empty()) {
     std::string err;
@@ -613,21 +629,13 @@ int main(int argc, char** argv) {
 
   AnalyzeArgs an;
   auto* analyze = add_analyze_command(app, an);
-
   SweepArgs sw;
   DakotaArgs dk;
   const auto [sweep_cmd, dakota_cmd] = add_study_commands(app, sw, dk);
   CompareArgs compare_args;
   add_compare_command(app, compare_args);  // railnoise compare
-
-  std::string report_dir, report_lowpass;
-  bool report_recursive = false;
-  auto* report_cmd = app.add_subcommand("report", "rebuild report.html, the plots of a results folder (docs/report.md)");
-  report_cmd->add_option("folder", report_dir, "results folder of run, frf, analyze, compare, sweep or a speed study")
-      ->required();
-  report_cmd->add_option("--lowpass", report_lowpass, "cut-off of the low-passed histories (default \"2 kHz\")");
-  report_cmd->add_flag("--recursive", report_recursive, "also every results folder inside it (sweep points, speeds)");
-
+  ReportArgs report_args;
+  auto* report_cmd = add_report_command(app, report_args);
   auto* cases = app.add_subcommand("cases", "list the bundled cases");
   auto* fmt_cmd = app.add_subcommand("case-format", "print the case file reference (docs/case-format.md)");
 
@@ -644,7 +652,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return cmd_sweep(sw, argc, argv);
     if (*dakota_cmd) return cmd_dakota(dk);
     if (app.got_subcommand("compare")) return cmd_compare(compare_args);
-    if (*report_cmd) return cmd_report(report_dir, report_lowpass, report_recursive);
+    if (*report_cmd) return cmd_report(report_args);
     if (*cases) return cmd_cases();
     if (*fmt_cmd) {
       fmt::print("{}", config::case_format_reference());

@@ -352,6 +352,14 @@ def sweep(study, directory=None, jobs=0):
     return Sweep(_core.sweep(os.fspath(study), os.fspath(directory) if directory else "", jobs))
 
 
+def report(folder, lowpass_Hz=2000.0):
+    """Rebuilds report.html of a results folder, as `railnoise report` (docs/report.md); returns
+    its path, the kind of folder, its size in bytes and the names of its plots."""
+    if not lowpass_Hz > 0:
+        raise ValueError(f"lowpass_Hz = {lowpass_Hz!r}: must be > 0 Hz")
+    return _core.report(os.fspath(folder), float(lowpass_Hz))
+
+
 def frf(case):
     """Virtual hammer test of the case's track (FrfResult)."""
     return _core.frf(_case(case)._data)

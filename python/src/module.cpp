@@ -21,6 +21,7 @@
 #include "railnoise/output/spectra.hpp"
 #include "railnoise/pipeline/pipeline.hpp"
 #include "railnoise/sweep/runner.hpp"
+#include "railnoise/report/report.hpp"
 
 namespace py = pybind11;
 using namespace railnoise;
@@ -594,6 +595,24 @@ py::dict sweep_dict(const sweep::SweepResult& r, const std::string& dir) {
   return d;
 }
 
+// railnoise report: report.html of a results folder.
+void bind_report(py::module_& m) {
+  m.def(
+      "report",
+      [](const std::string& folder, double lowpass_Hz) {
+        report::ReportOptions o;
+        o.lowpass_Hz = lowpass_Hz;
+        const report::Report r = report::write_report(folder, o);
+        py::dict d;
+        d["path"] = r.path;
+        d["kind"] = r.kind;
+        d["bytes"] = r.bytes;
+        d["plots"] = r.plots;
+        return d;
+      },
+      py::arg("folder"), py::arg("lowpass_Hz") = 2000.0);
+}
+
 void bind_sweep(py::module_& m) {
   m.def(
       "sweep",
@@ -735,6 +754,7 @@ PYBIND11_MODULE(_railnoise, m) {
   bind_frf(m);
   bind_study(m);
   bind_sweep(m);
+  bind_report(m);
   bind_analysis(m);
   bind_compare(m);
 }

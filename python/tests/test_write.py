@@ -71,7 +71,22 @@ def test_frequency_domain_write_agrees_with_the_cli(cli, tmp_path, urban_frequen
     compare(json.loads((py_dir / "summary.json").read_text()), json.loads((cli_dir / "summary.json").read_text()))
     for name in files:
         if name != "summary.json":
-            same_text((py_dir / name).read_text(), (cli_dir / name).read_text(), name)
+            same_file(py_dir / name, cli_dir / name, name)
+
+
+def same_file(a_path, b_path, name):
+    """The same content: binary files (WAV, VTK) byte for byte, report.html left out (it is made
+    from the other files, compared here, and names its folder and the wall time), text as same_text."""
+    if name == "report.html":
+        return
+    if a_path.suffix in (".wav", ".vtu", ".pvd") or a_path.is_dir():
+        if a_path.is_dir():
+            for f in sorted(a_path.iterdir()):
+                same_file(f, b_path / f.name, f"{name}/{f.name}")
+            return
+        assert a_path.read_bytes() == b_path.read_bytes(), f"{name}: the Python and CLI files differ"
+        return
+    same_text(a_path.read_text(), b_path.read_text(), name)
 
 
 def same_text(a, b, name, rel=1e-6):
@@ -92,4 +107,4 @@ def test_every_other_file_is_the_cli_file(both):
     files, py_dir, cli_dir = both
     for name in files:
         if name != "summary.json":
-            same_text((py_dir / name).read_text(), (cli_dir / name).read_text(), name)
+            same_file(py_dir / name, cli_dir / name, name)

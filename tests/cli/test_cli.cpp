@@ -746,8 +746,8 @@ TEST_F(Cli, NoFileOfAnEarlierRunSurvives) {
   EXPECT_TRUE(fs::exists(out / "sound.csv"));
   r = run_cli({"run", p.string(), "--out", out.string(), "--quiet", "--set", "sound.enabled=false"});
   ASSERT_EQ(r.rc, 0) << r.output;
-  EXPECT_EQ(names_in(out), (std::vector<std::string>{"case.resolved.toml", "spectra.csv", "summary.json",
-                                                      "time_history.csv"}));
+  EXPECT_EQ(names_in(out), (std::vector<std::string>{"case.resolved.toml", "report.html", "spectra.csv",
+                                                      "summary.json", "time_history.csv"}));
   EXPECT_EQ(names_in(dir_), (std::vector<std::string>{"base.toml", "res"}));  // no staging folder left
 }
 

@@ -87,6 +87,8 @@ TEST(SpeedStudyThreads, TheParallelStudyIsTheSerialOne) {
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, text] : a) {
     ASSERT_TRUE(b.count(name)) << name;
+    // report.html is made from the files compared here; it names its folder and the wall time.
+    if (fs::path(name).filename() == "report.html") continue;
     EXPECT_TRUE(text == b.at(name)) << name << " differs between run.threads = 1 and 4";
   }
 }

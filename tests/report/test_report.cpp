@@ -131,12 +131,13 @@ TEST(ReportRun, TheWaveletRidgeLiesAtTheSineFrequency) {
       if (p.id == "contact_force") force = &p;
     }
   ASSERT_TRUE(wavelet && force);
-  const auto& cells = wavelet->spec["layer"][0]["data"]["values"];
+  // Inline data are columns (report/vega.cpp: the page turns them into records).
+  const auto& cells = wavelet->spec["layer"][0]["data"]["railnoise_columns"];
   double best = -1e300, best_f = 0;
-  for (const auto& c : cells)
-    if (c["z"].get<double>() > best) {
-      best = c["z"].get<double>();
-      best_f = c["y"].get<double>();
+  for (std::size_t i = 0; i < cells["z"].size(); ++i)
+    if (cells["z"][i].get<double>() > best) {
+      best = cells["z"][i].get<double>();
+      best_f = cells["y"][i].get<double>();
     }
   // The cell's lower edge is one half-step below its centre: f0 lies within one step above it.
   EXPECT_LT(best_f, f0);
@@ -145,10 +146,11 @@ TEST(ReportRun, TheWaveletRidgeLiesAtTheSineFrequency) {
   EXPECT_NEAR(best, 10 * std::log10(5e5), 1.0);
   // The low-passed force (2 kHz default) keeps the 1 kHz sine; its peak equals the raw one within 1 %.
   double raw_max = 0, low_max = 0;
-  for (const auto& r : force->spec["data"]["values"]) {
-    const bool raw = r["s"].get<std::string>().find("raw") != std::string::npos;
+  const auto& values = force->spec["data"]["railnoise_columns"];
+  for (std::size_t i = 0; i < values["y"].size(); ++i) {
+    const bool raw = values["s"][i].get<std::string>().find("raw") != std::string::npos;
     double& m = raw ? raw_max : low_max;
-    m = std::max(m, r["y"].get<double>());
+    m = std::max(m, values["y"][i].get<double>());
   }
   const double amplitude_kN = raw_max - static_force / 1e3;
   EXPECT_NEAR(amplitude_kN, 1.0, 1e-3);

@@ -128,7 +128,11 @@ ResourceEstimate estimate_time_domain(const config::Case& c, const TimeDomainSiz
   // at a time, at most this size: a longer stretch takes several in turn).
   const double geometry_table = excitation::RailHeightTable::kMaxBytes;
   const BemCost bem = n.sound ? bem_cost(c) : BemCost{};
-  e.memory_bytes = kProcessBaseBytes + (n.second_run ? 2 : 1) * run + geometry_table + bem.bytes;
+  // report.html re-reads the time history while the run's own is still held (report/history.cpp:
+  // numbers only), plus a low-passed copy of one column at a time, and the plots' data and the page
+  // (about 20 MiB, measured with /usr/bin/time on the urban case: 31 MiB for `railnoise report`).
+  const double report = c.output.report ? 8 * rows * (1 + 10 * W + 3 * P + 2) + 24 * kMiB : 0;
+  e.memory_bytes = kProcessBaseBytes + (n.second_run ? 2 : 1) * run + geometry_table + bem.bytes + report;
   const double per_step = seconds_per_dof_step(n.explicit_scheme);
   e.seconds = (n.second_run ? 2 : 1) * (n.steps * n.dofs * per_step + post_seconds_per_value(rows) * rows * channels) +
               bem.seconds;

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <algorithm>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -17,24 +19,46 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Reads the columns as numbers straight into their vectors (a long run's history has millions of
+// cells: no text is kept). A cell that is not a finite number reads as NaN (a gap in the plot).
 Histories from_csv(const std::string& path) {
-  const TextTable t = read_table(path);
+  std::ifstream in(path);
+  if (!in) throw IoError(fmt::format("{}: cannot be read", path));
   Histories h;
-  h.source = path;
-  const int time = t.require("t_s");
-  for (std::size_t c = 0; c < t.names.size(); ++c) {
-    std::vector<double> values(t.rows.size());
-    for (std::size_t r = 0; r < t.rows.size(); ++r) {
-      const auto v = t.number(r, static_cast<int>(c));
-      values[r] = v ? *v : std::nan("");
+  h.source = "time_history.csv";
+  std::string line;
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    if (names.empty()) {
+      std::stringstream header(line);
+      for (std::string cell; std::getline(header, cell, ',');) names.push_back(cell);
+      columns.resize(names.size());
+      continue;
     }
-    if (static_cast<int>(c) == time) {
-      h.t_s = std::move(values);
+    std::size_t c = 0, start = 0;
+    for (; c < names.size() && start <= line.size(); ++c) {
+      const std::size_t end = std::min(line.find(',', start), line.size());
+      const auto v = parse_number(line.substr(start, end - start));
+      columns[c].push_back(v ? *v : std::nan(""));
+      start = end + 1;
+    }
+    if (c != names.size() || start <= line.size())
+      throw IoError(fmt::format("{}:{}: the row does not have the header's {} cells", path, line_no, names.size()));
+  }
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (names[c] == "t_s") {
+      h.t_s = std::move(columns[c]);
     } else {
-      h.names.push_back(t.names[c]);
-      h.columns[t.names[c]] = std::move(values);
+      h.names.push_back(names[c]);
+      h.columns[names[c]] = std::move(columns[c]);
     }
   }
+  if (h.t_s.empty() && !names.empty() && std::find(names.begin(), names.end(), "t_s") == names.end())
+    throw IoError(fmt::format("{}: no column 't_s'", path));
   return h;
 }
 
@@ -62,7 +86,7 @@ Histories from_npy(const std::string& folder) {
   const auto index = nlohmann::json::parse(in, nullptr, false);
   if (index.is_discarded()) throw IoError(fmt::format("{}/columns.json: not valid JSON", folder));
   Histories h;
-  h.source = folder + "/";
+  h.source = "time_history/";
   for (const auto& c : index.at("columns")) {
     auto values = read_npy(folder + "/" + c.at("file").get<std::string>());
     const auto name = c.at("name").get<std::string>();

@@ -45,6 +45,17 @@ window.railnoiseProblems = [];
 constexpr std::string_view kRender = R"JS(
 (function () {
   var specs = JSON.parse(document.getElementById('railnoise-specs').textContent);
+  // Inline data come as columns (report/vega.cpp); Vega-Lite takes records.
+  function records(node) {
+    if (!node || typeof node !== 'object') return;
+    if (node.data && node.data.railnoise_columns) {
+      var c = node.data.railnoise_columns, keys = Object.keys(c), n = keys.length ? c[keys[0]].length : 0, rows = [];
+      for (var i = 0; i < n; ++i) { var r = {}; for (var k = 0; k < keys.length; ++k) r[keys[k]] = c[keys[k]][i]; rows.push(r); }
+      node.data = {values: rows};
+    }
+    (node.layer || []).forEach(records);
+  }
+  Object.keys(specs).forEach(function (id) { records(specs[id]); });
   var plots = Array.prototype.slice.call(document.querySelectorAll('div.plot'));
   var options = {renderer: 'canvas', actions: {export: true, source: false, compiled: false, editor: false}};
   function show() {
@@ -73,13 +84,13 @@ std::string script_safe_json(const nlohmann::json& j) {
   return out;
 }
 
-std::string render_section(const Section& s, nlohmann::json& specs) {
+std::string render_section(Section& s, nlohmann::json& specs) {
   std::string out = fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n{}\n", escape_html(s.id), escape_html(s.title), s.html);
-  for (const Plot& p : s.plots) {
+  for (Plot& p : s.plots) {
     out += fmt::format("<h3>{}</h3>\n<div class=\"plot\" data-plot=\"{}\"></div>\n", escape_html(p.title),
                        escape_html(p.id));
     if (!p.caption.empty()) out += fmt::format("<p class=\"caption\">{}</p>\n", escape_html(p.caption));
-    specs[p.id] = p.spec;
+    specs[p.id] = std::move(p.spec);
   }
   return out + "</section>\n";
 }
@@ -113,11 +124,11 @@ std::string html_table(const std::vector<std::string>& header, const std::vector
   return out + "</table>\n";
 }
 
-std::string render_page(const Page& page) {
+std::string render_page(Page page) {
   nlohmann::json specs = nlohmann::json::object();
   std::string body;
   std::string contents;
-  for (const Section& s : page.sections) {
+  for (Section& s : page.sections) {
     body += render_section(s, specs);
     contents += fmt::format("<li><a href=\"#{}\">{}</a></li>", escape_html(s.id), escape_html(s.title));
   }

@@ -32,7 +32,7 @@ struct Page {
   std::vector<std::string> files;  // the folder's files, listed at the end
 };
 
-std::string render_page(const Page& page);
+std::string render_page(Page page);  // moves the plots' specifications into the page
 
 std::string escape_html(std::string_view text);
 // A table from already-escaped header and cell texts.

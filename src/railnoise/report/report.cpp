@@ -88,7 +88,9 @@ Page build_page(const std::string& dir_in, const ReportOptions& o) {
   const std::string name = fs::path(dir).filename().string();
   auto titled = [&](const std::string& kind, const std::string& what) {
     page.title = fmt::format("railnoise report: {}", what.empty() ? name : what);
-    page.subtitle = kind + " · " + (o.label.empty() ? dir : o.label);
+    // The folder's name only: a folder written inside a staging folder (a speed of a study) would
+    // otherwise show the staging path.
+    page.subtitle = kind + " · " + fs::path(o.label.empty() ? dir : o.label).filename().string();
   };
   if (exists(dir + "/speed_study.csv")) {
     titled("speed study", name);
@@ -125,13 +127,13 @@ Page build_page(const std::string& dir_in, const ReportOptions& o) {
 }
 
 Report write_report(const std::string& dir, const ReportOptions& o) {
-  const Page page = build_page(dir, o);
+  Page page = build_page(dir, o);
   Report r;
   r.path = (fs::path(dir) / "report.html").string();
   r.kind = page.subtitle.substr(0, page.subtitle.find(" · "));
   for (const auto& s : page.sections)
     for (const auto& p : s.plots) r.plots.push_back(p.id);
-  const std::string html = render_page(page);
+  const std::string html = render_page(std::move(page));
   r.bytes = html.size();
   output::write_file_atomic(r.path, html);
   return r;

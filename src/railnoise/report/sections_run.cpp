@@ -139,17 +139,27 @@ std::optional<Plot> wavelet_plot(const Histories& h, double max_frequency_Hz) {
   w.f_hi = std::min(0.45 * fs, max_frequency_Hz > 0 ? max_frequency_Hz : 5000.0);
   w.scales = 48;
   if (w.f_hi <= 2 * w.f_lo) return std::nullopt;
-  const auto& force = h.columns.at(cols.front());
-  const signal::WaveletMap map = signal::morlet_wavelet_power(force, fs, w);
+  // The map needs no more than 4 f_hi: the force is low-passed at 1.2 f_hi and every q-th sample
+  // kept (aliases reach the map's band only from above 3 f_hi, 64 dB down), which keeps the map's
+  // memory (scales × samples) small for a long run.
+  const std::size_t q = std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(fs / (4 * w.f_hi))));
+  std::vector<double> force = h.columns.at(cols.front());
+  if (q > 1) {
+    const auto filtered = signal::lowpass_zero_phase(force, fs, 1.2 * w.f_hi);
+    force.clear();
+    for (std::size_t i = 0; i < filtered.size(); i += q) force.push_back(filtered[i]);
+  }
+  const double rate = fs / static_cast<double>(q);
+  const signal::WaveletMap map = signal::morlet_wavelet_power(force, rate, w);
   const std::size_t n = map.time.size(), columns = std::min<std::size_t>(n, 160);
   HeatmapCells cells;
   json coi = json::array();
   const double ratio = std::sqrt(map.frequency[1] / map.frequency[0]);
-  cells.cell_width = static_cast<double>(n) / static_cast<double>(columns) / fs;
+  cells.cell_width = static_cast<double>(n) / static_cast<double>(columns) / rate;
   cells.cell_ratio = ratio * ratio;
   for (std::size_t c = 0; c < columns; ++c) {
     const std::size_t first = c * n / columns, last = (c + 1) * n / columns;
-    const double t0 = h.t_s.front() + static_cast<double>(first) / fs;
+    const double t0 = h.t_s.front() + static_cast<double>(first) / rate;
     for (std::size_t k = 0; k < map.frequency.size(); ++k) {
       double sum = 0;
       for (std::size_t i = first; i < last; ++i) sum += map.power(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i));

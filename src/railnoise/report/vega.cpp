@@ -12,6 +12,20 @@ using json = nlohmann::json;
 
 constexpr const char* kSchema = "https://vega.github.io/schema/vega-lite/v6.json";  // an identifier, never fetched
 
+// Inline data as columns, {"railnoise_columns": {"x": [...], "y": [...], ...}}: a third of the
+// size of records, in the file and in memory; the page turns them back into records (page.cpp).
+json columns_of(json records) {
+  json columns = json::object();
+  if (!records.empty())
+    for (const auto& [key, first] : records.front().items()) {
+      json column = json::array();
+      column.get_ref<json::array_t&>().reserve(records.size());
+      for (auto& r : records) column.push_back(std::move(r[key]));
+      columns[key] = std::move(column);
+    }
+  return {{"railnoise_columns", std::move(columns)}};
+}
+
 json scale_of(const Axis& a) {
   if (a.log) return {{"type", "log"}};
   return {{"zero", a.zero}};
@@ -37,7 +51,7 @@ json base_spec(json values, int width, int height) {
   return {{"$schema", kSchema},
           {"width", width},
           {"height", height},
-          {"data", {{"values", std::move(values)}}},
+          {"data", columns_of(std::move(values))},
           {"params", json::array()},
           {"transform", json::array()},
           {"config", {{"font", "sans-serif"}, {"legend", {{"labelLimit", 320}}}}}};
@@ -74,7 +88,7 @@ json heatmap_chart(HeatmapCells cells, json line, const Axis& x, const Axis& y, 
   json spec = base_spec(json::array(), 760, 320);
   spec.erase("data");
   json map_layer = {
-      {"data", {{"values", std::move(cells.values)}}},
+      {"data", columns_of(std::move(cells.values))},
       {"transform", json::array({{{"calculate", fmt::format("datum.x + {:.9g}", cells.cell_width)}, {"as", "x2"}},
                                  {{"calculate", fmt::format("datum.y * {:.9g}", cells.cell_ratio)}, {"as", "y2"}}})},
       {"mark", {{"type", "rect"}}},
@@ -88,7 +102,7 @@ json heatmap_chart(HeatmapCells cells, json line, const Axis& x, const Axis& y, 
         {"tooltip", json::array({{{"field", "x"}, {"title", x.title}, {"format", ".4~g"}},
                                  {{"field", "y"}, {"title", y.title}, {"format", ".4~g"}},
                                  {{"field", "z"}, {"title", colour_title}, {"format", ".1f"}}})}}}};
-  json line_layer = {{"data", {{"values", std::move(line)}}},
+  json line_layer = {{"data", columns_of(std::move(line))},
                      {"mark", {{"type", "line"}, {"color", "white"}, {"strokeDash", {6, 3}}, {"clip", true}}},
                      {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}},
                                    {"y", {{"field", "y"}, {"type", "quantitative"}}},
@@ -105,13 +119,13 @@ json points_and_fits_chart(json points, json fits, const Axis& x, const Axis& y,
   add_choices(spec, o.choices);
   json colour = {{"field", "s"}, {"type", "nominal"}, {"title", o.series_title}};
   json point_layer = {
-      {"data", {{"values", std::move(points)}}},
+      {"data", columns_of(std::move(points))},
       {"mark", {{"type", "point"}, {"filled", true}, {"size", 60}}},
       {"encoding", {{"x", encoding_of("x", x)}, {"y", encoding_of("y", y)}, {"color", colour},
                     {"tooltip", json::array({{{"field", "s"}, {"title", o.series_title}},
                                              {{"field", "x"}, {"title", x.title}, {"format", ".4~g"}},
                                              {{"field", "y"}, {"title", y.title}, {"format", ".4~g"}}})}}}};
-  json fit_layer = {{"data", {{"values", std::move(fits)}}},
+  json fit_layer = {{"data", columns_of(std::move(fits))},
                     {"mark", {{"type", "line"}, {"strokeDash", {5, 3}}}},
                     {"encoding", {{"x", {{"field", "x"}, {"type", "quantitative"}}},
                                   {"y", {{"field", "y"}, {"type", "quantitative"}}},
