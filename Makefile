@@ -31,9 +31,11 @@ test: build
 # point, which -O1 without -march=native does not reproduce), the two slowest studies (3 and
 # 2 minutes under the sanitizers), the 80-point Monte-Carlo sweep (its 16 and 64 seeds), the bundled
 # number-of-flats study and the
-# sweep over real MPI ranks (OpenMPI's own allocations at exit are reported as leaks by LSan).
+# sweep over real MPI ranks (OpenMPI's own allocations at exit are reported as leaks by LSan), and
+# the browser test of report.html (it checks the pages in Chromium; the report's C++ is covered by
+# test_report and the CLI tests here).
 SANITIZE_DIR ?= build-sanitize
-SANITIZE_EXCLUDE ?= TheMemoryEstimateBoundsThePeak|PipelineRegression|BandsAgreeWithin1dBAveragedOverSeeds|TendsToContinuousEBForCloseSoftSupports|MpiRanksGiveTheSerialTable|MonteCarloMeanOf16Seeds|NumberOfFlatsStudy
+SANITIZE_EXCLUDE ?= TheMemoryEstimateBoundsThePeak|PipelineRegression|BandsAgreeWithin1dBAveragedOverSeeds|TendsToContinuousEBForCloseSoftSupports|MpiRanksGiveTheSerialTable|MonteCarloMeanOf16Seeds|NumberOfFlatsStudy|report.browser
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
 	  -DRAILNOISE_SANITIZE=ON -DRAILNOISE_BUILD_BENCH=OFF -DRAILNOISE_NATIVE=OFF >/dev/null
