@@ -55,7 +55,7 @@ std::string zlib_block(std::string_view raw) {
   uLongf size = compressBound(static_cast<uLong>(raw.size()));
   std::string out(size, '\0');
   const int rc = compress2(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
-                           static_cast<uLong>(raw.size()), Z_DEFAULT_COMPRESSION);
+                           static_cast<uLong>(raw.size()), Z_BEST_SPEED);
   RAILNOISE_ASSERT(rc == Z_OK, "zlib compresses into compressBound bytes");
   out.resize(size);
   return out;
