@@ -461,3 +461,25 @@ TEST(SweepCli, UnusedTablesAndOptionsAreNamed) {
             std::string::npos) << r.output;
   fs::remove_all(d);
 }
+
+// A sweep's points leave out report.html, the VTK files and the WAVs (7 MB a point otherwise)
+// unless the study asks for them; the sweep's own folder has its report, and the sweep says so.
+TEST(SweepCli, PointsLeaveOutTheReportVtkAndWavUnlessTheStudyAsks) {
+  const fs::path d = fresh_dir("point-outputs");
+  const fs::path study = write_study(d, "0.6 m", R"(["80 km/h"])");
+  auto r = run_railnoise({"sweep", study.string(), "--out", (d / "out").string(), "--jobs", "1"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d / "out" / "report.html"));
+  EXPECT_FALSE(fs::exists(d / "out" / "points" / "point_0001" / "report.html"));
+  EXPECT_NE(r.output.find("the points have no report.html, VTK or WAV files (output.report, output.vtk, "
+                          "output.passby_wav off in every point; ask for them in the study's [set]"),
+            std::string::npos)
+      << r.output;
+  std::string text = read_text(study);
+  text.replace(text.find("[set]\n"), 6, "[set]\n\"output.report\" = true\n");
+  write_text(study, text);
+  r = run_railnoise({"sweep", study.string(), "--out", (d / "asked").string(), "--jobs", "1"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d / "asked" / "points" / "point_0001" / "report.html"));
+  EXPECT_NE(r.output.find("(output.vtk, output.passby_wav off in every point"), std::string::npos) << r.output;
+}
