@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "railnoise/core/error.hpp"
+#include "railnoise/output/npy.hpp"
 #include "railnoise/report/history.hpp"
 #include "railnoise/report/page.hpp"
 #include "railnoise/report/report.hpp"
@@ -92,6 +93,28 @@ TEST(ReportDecimation, KeepsEveryBucketsMinimumAndMaximumInTimeOrder) {
   }
   const Decimated whole = min_max_decimate({0, 1, 2}, {3, 4, 5}, buckets);
   EXPECT_EQ(whole.v, (std::vector<double>{3, 4, 5}));
+}
+
+// time_history/ (.npy files and columns.json, output.time_history_format = "npy") reads as the CSV does.
+TEST(ReportHistory, ReadsTheNpyFolderAsTheCsv) {
+  const auto csv_dir = fresh_dir("csv"), npy_dir = fresh_dir("npy");
+  const std::vector<double> t = {0, 0.5, 1.0}, f = {80000, 81234.5, -3.25e-7};
+  write(csv_dir / "time_history.csv", "# note\nt_s,contact_force_N[wheel1]\n0,80000\n0.5,81234.5\n1,-3.25e-07\n");
+  fs::create_directories(npy_dir / "time_history");
+  output::write_npy((npy_dir / "time_history" / "t_s.npy").string(), t);
+  output::write_npy((npy_dir / "time_history" / "f.npy").string(), f);
+  write(npy_dir / "time_history" / "columns.json",
+        R"({"columns": [{"name": "t_s", "file": "t_s.npy"}, {"name": "contact_force_N[wheel1]", "file": "f.npy"}]})");
+  const auto a = read_histories(csv_dir.string()), b = read_histories(npy_dir.string());
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->t_s, t);
+  EXPECT_EQ(b->t_s, t);
+  EXPECT_EQ(a->columns.at("contact_force_N[wheel1]"), f);
+  EXPECT_EQ(b->columns.at("contact_force_N[wheel1]"), f);
+  EXPECT_DOUBLE_EQ(a->sampling_rate_Hz(), 2.0);
+  EXPECT_FALSE(read_histories(fresh_dir("none").string()).has_value());
+  write(csv_dir / "time_history.csv", "t_s,x\n0,1\n0.5\n");
+  EXPECT_THROW(read_histories(csv_dir.string()), IoError);
 }
 
 TEST(ReportPage, EscapesTextAndKeepsDataFromClosingTheScript) {
