@@ -17,7 +17,7 @@ PACKAGES=(
   python3-dev pybind11-dev python3-numpy  # Python bindings (build/python)
   python3-pytest python3-matplotlib       # their tests and examples
   python3-vtk9           # VTK's own reader in the tests of the VTK output (python/tests/test_vtk.py)
-  chromium               # the browser test of report.html (tests/report/browser_test.py)
+  chromium fonts-liberation  # the browser test of report.html (tests/report/browser_test.py); the fonts are only a Recommends of chromium
   clang libclang-rt-14-dev                # fuzzing (fuzz/, make fuzz)
   zlib1g-dev             # CRC-32 of a sweep's files
   libboost-dev           # Boost.Math (Student t quantiles of Monte-Carlo studies), header-only
