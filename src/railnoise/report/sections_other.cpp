@@ -109,10 +109,12 @@ std::vector<Section> frf_sections(const std::string& dir, const json& summary) {
     if (key.rfind("peaks_", 0) == 0 && value.is_array()) {
       std::string list;
       for (const auto& p : value) list += (list.empty() ? "" : ", ") + fmt_number(p.get<double>());
-      s.html += fmt::format("<p>Peaks {}: {} Hz</p>", escape_html(key.substr(6)), list);
+      std::string where = key.substr(6);
+      if (where.size() > 3 && where.ends_with("_Hz")) where.resize(where.size() - 3);
+      s.html += fmt::format("<p>Peaks, {}: {} Hz</p>", escape_html(where), list);
     }
   s.plots.push_back({"frf_magnitude", "Magnitude", caption_of(t),
-                     line_chart(std::move(magnitude), {"frequency (Hz)", true}, {"magnitude", true}, mo)});
+                     line_chart(std::move(magnitude), {"frequency (Hz)", true}, {"|H| (m/N or m/s²/N, as chosen below)", true}, mo)});
   s.plots.push_back({"frf_phase", "Phase of the receptance", caption_of(t),
                      line_chart(std::move(phase), {"frequency (Hz)", true}, {"phase (rad)"}, po)});
   return {s};

@@ -27,7 +27,7 @@ json columns_of(json records) {
 }
 
 json scale_of(const Axis& a) {
-  if (a.log) return {{"type", "log"}};
+  if (a.log) return {{"type", "log"}, {"nice", false}};  // the data's own decades, no empty one
   return {{"zero", a.zero}};
 }
 
