@@ -475,10 +475,15 @@ int cmd_report(const ReportArgs& a) {
         folders.push_back(e.path().string());
   std::sort(folders.begin(), folders.end());
   folders.push_back(dir);
+  bool lowpass_used = false;
   for (const auto& f : folders) {
     const auto r = report::write_report(f, o);
+    lowpass_used = lowpass_used || r.lowpass_used;
     fmt::print("{}: {} plots, {:.1f} MB ({})\n", r.path, r.plots.size(), static_cast<double>(r.bytes) / 1e6, r.kind);
   }
+  if (!lowpass.empty() && !lowpass_used)
+    print_warnings({fmt::format("--lowpass {} is not used: {} has no time history to low-pass (only a time-domain "
+                                "run's report draws low-passed histories)", lowpass, dir)});
   return 0;
 }
 

@@ -200,4 +200,10 @@ TEST(ReportCli, RebuildsAReportAndRefusesWhatIsNotAResultsFolder) {
   r = test_support::run_railnoise_cli({"report", d.string()});
   EXPECT_EQ(r.rc, 0) << r.output;
   EXPECT_NE(read(d / "report.html").find("railnoise report: x"), std::string::npos);
+  // An option the folder does not use is named in a warning.
+  r = test_support::run_railnoise_cli({"report", d.string(), "--lowpass", "1 kHz"});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("--lowpass 1 kHz is not used: " + d.string() + " has no time history to low-pass"),
+            std::string::npos)
+      << r.output;
 }

@@ -16,6 +16,7 @@ struct Plot {
   std::string title;
   std::string caption;  // method, units, validity (from the file's comment lines)
   nlohmann::json spec;  // Vega-Lite
+  bool lowpassed = false;  // draws a low-passed history (ReportOptions::lowpass_Hz)
 };
 
 struct Section {

@@ -132,7 +132,10 @@ Report write_report(const std::string& dir, const ReportOptions& o) {
   r.path = (fs::path(dir) / "report.html").string();
   r.kind = page.subtitle.substr(0, page.subtitle.find(" · "));
   for (const auto& s : page.sections)
-    for (const auto& p : s.plots) r.plots.push_back(p.id);
+    for (const auto& p : s.plots) {
+      r.plots.push_back(p.id);
+      r.lowpass_used = r.lowpass_used || p.lowpassed;
+    }
   const std::string html = render_page(std::move(page));
   r.bytes = html.size();
   output::write_file_atomic(r.path, html);

@@ -22,6 +22,7 @@ struct Report {
   std::string kind;               // run | speed study | hammer test | analysis | sweep | comparison
   std::size_t bytes = 0;
   std::vector<std::string> plots; // the data-plot names, in page order
+  bool lowpass_used = false;      // a plot shows histories low-passed at ReportOptions::lowpass_Hz
 };
 
 // The page of the folder (IoError if it is not a railnoise results folder or a file is unreadable).

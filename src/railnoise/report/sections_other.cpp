@@ -30,6 +30,18 @@ json xy_records(const TextTable& t, int x, int y, const std::string& series, int
   return values;
 }
 
+// A table file as it is, every cell escaped.
+std::string whole_table(const TextTable& t) {
+  std::vector<std::string> header;
+  for (const auto& n : t.names) header.push_back(escape_html(n));
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& row : t.rows) {
+    rows.emplace_back();
+    for (const auto& c : row) rows.back().push_back(escape_html(c));
+  }
+  return html_table(header, rows);
+}
+
 void append(json& to, json from) {
   for (auto& v : from) to.push_back(std::move(v));
 }
@@ -216,14 +228,7 @@ std::vector<Section> sweep_sections(const std::string& dir) {
   for (const char* file : {"sweep_fits.csv", "sweep_statistics.csv"}) {
     if (!exists(dir + "/" + file)) continue;
     const TextTable f = read_table(dir + "/" + file);
-    std::vector<std::string> header;
-    for (const auto& n : f.names) header.push_back(escape_html(n));
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& row : f.rows) {
-      rows.emplace_back();
-      for (const auto& c : row) rows.back().push_back(escape_html(c));
-    }
-    s.html += fmt::format("<h3>{}</h3>", file) + html_table(header, rows);
+    s.html += fmt::format("<h3>{}</h3>", file) + whole_table(f);
   }
   return {s};
 }
@@ -234,14 +239,7 @@ std::vector<Section> compare_sections(const std::string& dir, const json& summar
            escape_html(summary.value("measured", json::object()).value("path", "")) + "</p>";
   if (exists(dir + "/compare_summary.csv")) {
     const TextTable f = read_table(dir + "/compare_summary.csv");
-    std::vector<std::string> header;
-    for (const auto& n : f.names) header.push_back(escape_html(n));
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& row : f.rows) {
-      rows.emplace_back();
-      for (const auto& c : row) rows.back().push_back(escape_html(c));
-    }
-    s.html += html_table(header, rows);
+    s.html += whole_table(f);
   }
   auto overlay = [&](const std::string& file, const std::string& x_column, const std::string& id,
                      const std::string& title, const Axis& x, const Axis& y, bool points) {

@@ -125,7 +125,7 @@ std::optional<Plot> history_plot(const Histories& h, const std::string& prefix, 
                            o.lowpass_Hz);
   LineOptions lo;
   lo.series_title = "signal";
-  return Plot{id, title, caption, line_chart(std::move(values), {"time (s)"}, y, lo)};
+  return Plot{id, title, caption, line_chart(std::move(values), {"time (s)"}, y, lo), lowpass};
 }
 
 // The Morlet wavelet power of the first wheel's contact force, in dB re 1 N², with its cone of influence.
