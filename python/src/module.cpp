@@ -502,7 +502,7 @@ void bind_run(py::module_& m) {
                                       r.passby.get());
       })
       .def("spectra_json", [](const Run& r) {
-        return output::spectra_json(time_of(r.solution), r.model->resolved.run.max_frequency_Hz).dump();
+        return output::spectra_json(time_of(r.solution), r.model->resolved.run.max_frequency_Hz, r.model->spectrum_window()).dump();
       })
       .def("write", &write_run, py::arg("directory"));
   m.def("run", &run_case, py::arg("case"), py::arg("progress") = py::none());

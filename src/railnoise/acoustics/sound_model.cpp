@@ -123,7 +123,7 @@ void passby_history(const VibrationField& vf, const field::VelocityHistories& h,
   double fast = 0, lafmax = -std::numeric_limits<double>::infinity();
   for (std::size_t fr = 0; fr < frames; ++fr) {
     const std::size_t i0 = fr * frame_n;
-    auto seg = [&](const std::vector<double>& v) { return field::band_mean_squares(v, i0, frame_n, fs, vf.bands); };
+    auto seg = [&](const std::vector<double>& v) { return field::band_mean_squares(v, i0, frame_n, fs, vf.bands, vf.spectrum_window); };
     std::vector<double> p2(nb, 0.0);
     for (std::size_t j = 0; j < vf.rail_ms.size(); ++j) {
       const auto ms = seg(h.rail_v[j]);

@@ -327,6 +327,12 @@ void visit(FieldVisitor& v, OutputOptions& o) {
          "csv: time_history.csv (10 significant digits); npy: the folder time_history/ with one NumPy .npy "
          "file per column (float64, exact; numpy.load reads it) and columns.json (column name -> file, unit); "
          "both: time_history.csv and time_history/");
+  v.text("spectrum_window", o.spectrum_window, {"auto", "rectangular", "hann"},
+         "time domain: window of the periodograms behind spectra.csv and the vibration field the sound comes from. "
+         "rectangular: Parseval-exact, right for records with impacts (a Hann window would weight an impact by its "
+         "place in the record); hann: power-corrected, right for stationary rolling noise, where the rectangular "
+         "window's leakage of the large low-frequency motion (irregularity, start-up) fills the high bands; auto: "
+         "hann when the case has no wheel flats and no joint, rectangular otherwise (docs/signal.md)");
   v.text("vtk", o.vtk, {"animation", "bands", "none"},
          "VTK files for ParaView (docs/vtk.md): bands: vibration.vtu, the rail, sleepers and wheels as a mesh with "
          "their band RMS velocities; animation: also vibration.pvd, the mesh moving through the run "

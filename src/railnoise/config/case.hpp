@@ -61,6 +61,9 @@ struct OutputOptions {
   std::string directory;  // default results/<case name>
   int sample_every = 1;   // write every n-th time step to time_history.csv
   std::string time_history_format = "csv";  // csv | npy (folder time_history/) | both
+  // Time domain: window of the periodograms behind spectra.csv and the vibration field (sound).
+  // auto: hann for rolling noise (no flats, no joint), rectangular where the record has impacts.
+  std::string spectrum_window = "auto";     // auto | rectangular | hann
   std::string vtk = "animation";  // animation | bands | none: the VTK files for ParaView (docs/vtk.md)
   int vtk_frames = 50;            // frames of the animation (vibration.pvd)
   std::vector<ProbeOptions> probes;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "railnoise/signal/bands.hpp"
+#include "railnoise/signal/fft.hpp"
 
 namespace railnoise::field {
 
@@ -26,6 +27,11 @@ struct VibrationField {
   // velocity at the rail field points and the wheels' axial velocity.
   std::vector<std::vector<double>> rail_lateral_ms;  // [point][band]
   std::vector<std::vector<double>> wheel_axial_ms;   // [wheel][band]
+  // Time domain: the window of the periodograms the band mean squares came from (frames of a
+  // pass-by history use the same one). Rectangular: Parseval-exact, for records with impacts;
+  // Hann (power-corrected): for stationary rolling noise, where the rectangular window's leakage
+  // from the large low-frequency motion would fill the high bands (docs/signal.md).
+  signal::Window spectrum_window = signal::Window::rectangular;
 };
 
 // Velocity histories recorded by a time-domain run at the field points (vertical, m/s, downward
@@ -43,12 +49,15 @@ struct VelocityHistories {
   std::size_t samples() const { return t_s.size(); }
 };
 
-// Band mean squares of recorded histories (PSD integrated over each band).
-VibrationField from_histories(const VelocityHistories& h, const signal::BandSet& bands);
+// Band mean squares of recorded histories (the window's power-corrected periodogram integrated
+// over each band).
+VibrationField from_histories(const VelocityHistories& h, const signal::BandSet& bands,
+                              signal::Window window = signal::Window::rectangular);
 
 // Band mean squares of samples [first, first + count) of one signal (a frame of a pass-by history).
 std::vector<double> band_mean_squares(const std::vector<double>& v, std::size_t first, std::size_t count,
-                                      double sampling_rate_Hz, const signal::BandSet& bands);
+                                      double sampling_rate_Hz, const signal::BandSet& bands,
+                                      signal::Window window = signal::Window::rectangular);
 
 // Tributary length of each point of a line of points (half the distance to each neighbour; the
 // end points mirror their inner half).

@@ -106,6 +106,7 @@ signal::BandSet valid_bands(signal::BandKind kind, double f_lo, double f_hi, dou
 BandTable compute_band_table(const std::vector<BandSignal>& signals, double fs, const BandTableOptions& o) {
   BandTable t;
   t.method = o.method;
+  t.window = o.window;
   t.weighting = o.weighting;
   t.references = o.references;
   t.sampling_rate = fs;
@@ -144,7 +145,7 @@ BandTable compute_band_table(const std::vector<BandSignal>& signals, double fs, 
       if (bank) {
         sb.mean_squares = bank->mean_squares(s.x);
       } else {
-        const signal::Spectrum psd = signal::power_spectral_density(s.x, fs);
+        const signal::Spectrum psd = signal::power_spectral_density(s.x, fs, o.window);
         sb.mean_squares = signal::band_mean_squares_from_psd(psd, t.bands);
         // Parseval accounting: the parts of the periodogram outside the written bands.
         signal::BandSet outside;
@@ -176,10 +177,15 @@ std::string method_description(const BandTable& t) {
   std::string m;
   if (t.method == BandMethod::fft)
     m = fmt::format("{} band levels (IEC 61260-1, base 10, exact band edges, nominal labels) by the FFT/PSD "
-                    "method: one rectangular-window periodogram (Parseval-exact) of {} ({} samples, T = {:.6g} s, "
+                    "method: one {} periodogram of {} ({} samples, T = {:.6g} s, "
                     "resolution 1/T = {:.6g} Hz) integrated between the exact band edges with partial-bin "
                     "redistribution",
-                    kind, t.time_span, t.samples, t.duration_s, t.duration_s > 0 ? 1.0 / t.duration_s : 0.0);
+                    kind,
+                    t.window == signal::Window::hann
+                        ? "Hann-window (power-corrected: a stationary signal's mean square is kept; no leakage of the "
+                          "low-frequency motion into the high bands)"
+                        : "rectangular-window (Parseval-exact)",
+                    t.time_span, t.samples, t.duration_s, t.duration_s > 0 ? 1.0 / t.duration_s : 0.0);
   else
     m = fmt::format("{} band levels (IEC 61260-1, base 10, nominal labels) by the multirate 6th/8th-order "
                     "Butterworth filter bank (class-1 mask), mean square over {} ({} samples, T = {:.6g} s), "
@@ -228,7 +234,7 @@ nlohmann::json band_table_json(const BandTable& t) {
   json j;
   j["kind"] = t.bands.kind == signal::BandKind::octave ? "octave" : "third-octave";
   j["method"] = method_description(t);
-  j["window"] = t.method == BandMethod::fft ? json("rectangular") : json(nullptr);
+  j["window"] = t.method == BandMethod::fft ? json(signal::window_name(t.window)) : json(nullptr);
   j["time_span"] = t.time_span;
   j["weighting"] = t.weighting == signal::Weighting::Z ? "Z" : weighting_letter(t.weighting);
   j["sampling_rate_Hz"] = t.sampling_rate;
@@ -288,8 +294,9 @@ std::vector<BandSignal> run_band_signals(const dynamics::InteractionResult& r) {
   return s;
 }
 
-BandTable run_band_table(const dynamics::InteractionResult& r, double max_frequency_Hz) {
+BandTable run_band_table(const dynamics::InteractionResult& r, double max_frequency_Hz, signal::Window window) {
   BandTableOptions o;
+  o.window = window;
   o.f_hi = max_frequency_Hz;
   o.f_hi_source = "run.max_frequency";
   o.time_span = "the whole run";
@@ -308,8 +315,8 @@ std::string spectra_csv(const BandTable& run_table, const std::string& case_name
                                     case_name));
 }
 
-nlohmann::json spectra_json(const dynamics::InteractionResult& r, double max_frequency_Hz) {
-  return band_table_json(run_band_table(r, max_frequency_Hz));
+nlohmann::json spectra_json(const dynamics::InteractionResult& r, double max_frequency_Hz, signal::Window window) {
+  return band_table_json(run_band_table(r, max_frequency_Hz, window));
 }
 
 }  // namespace railnoise::output

@@ -3,8 +3,8 @@
 // and the band levels of `railnoise analyze` (see docs/signal.md, "Spectra and railnoise analyze").
 //
 // Method (default): FFT/PSD. The whole record (N samples at fs, T = N/fs) gives one
-// rectangular-window periodogram (Parseval-exact, signal::power_spectral_density), which is
-// integrated between the exact IEC 61260-1 band edges (signal::band_mean_squares_from_psd).
+// rectangular-window periodogram (Parseval-exact, signal::power_spectral_density; or the Hann
+// window's power-corrected one, BandTableOptions::window), which is integrated between the exact IEC 61260-1 band edges (signal::band_mean_squares_from_psd).
 // The alternative is the multirate Butterworth filter bank (signal::FilterBank).
 //
 // Bands written: every band whose exact mid-frequency lies in the valid range [f_lo, f_hi]
@@ -58,6 +58,9 @@ struct BandSignal {
 struct BandTableOptions {
   signal::BandKind kind = signal::BandKind::third_octave;
   BandMethod method = BandMethod::fft;
+  // The FFT method's periodogram window: rectangular (Parseval-exact, for records with impacts) or
+  // Hann (power-corrected, for stationary rolling noise: no leakage of the low-frequency motion).
+  signal::Window window = signal::Window::rectangular;
   double f_lo = 0;                       // lowest valid frequency (Hz); 0: 2/T
   double f_hi = 0;                       // highest valid frequency (Hz); 0: fs/2
   std::string f_hi_source = "fs/2";      // what limits f_hi, for the file headers
@@ -86,6 +89,7 @@ struct SignalBands {
 struct BandTable {
   signal::BandSet bands;  // may be empty when the record is too short for the valid range
   BandMethod method = BandMethod::fft;
+  signal::Window window = signal::Window::rectangular;
   signal::Weighting weighting = signal::Weighting::Z;
   LevelReferences references;
   double sampling_rate = 0;  // Hz
@@ -116,9 +120,11 @@ std::string method_description(const BandTable& t);
 // contact, velocity and acceleration at every probe (names as in time_history.csv).
 std::vector<BandSignal> run_band_signals(const dynamics::InteractionResult& r);
 // Third-octave table of a run: fs = 1/(dt·record_every), whole run, valid up to run.max_frequency.
-BandTable run_band_table(const dynamics::InteractionResult& r, double max_frequency_Hz);
+BandTable run_band_table(const dynamics::InteractionResult& r, double max_frequency_Hz,
+                         signal::Window window = signal::Window::rectangular);
 std::string spectra_csv(const dynamics::InteractionResult& r, double max_frequency_Hz, const std::string& case_name);
 std::string spectra_csv(const BandTable& run_table, const std::string& case_name);
-nlohmann::json spectra_json(const dynamics::InteractionResult& r, double max_frequency_Hz);
+nlohmann::json spectra_json(const dynamics::InteractionResult& r, double max_frequency_Hz,
+                            signal::Window window = signal::Window::rectangular);
 
 }  // namespace railnoise::output

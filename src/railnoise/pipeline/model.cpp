@@ -211,11 +211,24 @@ ResourceEstimate estimate_resources(const Model& m, bool explicit_scheme, double
   return estimate_time_domain(c, n);
 }
 
+// output.spectrum_window = "auto": Hann for a stationary rolling-noise record, rectangular
+// (Parseval-exact) where wheel flats or a joint put impacts into it. Returns the reason.
+std::string resolve_spectrum_window(Case& c) {
+  if (c.output.spectrum_window != "auto" || c.run.domain == "frequency") return {};
+  const bool impacts = !c.vehicle.flats.empty() || c.track.joint.enabled;
+  c.output.spectrum_window = impacts ? "rectangular" : "hann";
+  return impacts ? "rectangular: the record has impacts (wheel flats or a joint), whose energy the rectangular "
+                   "window keeps wherever they fall in the record"
+                 : "hann: rolling noise without impacts is stationary, and the Hann window keeps the leakage of "
+                   "the large low-frequency motion out of the high bands";
+}
+
 Model build_located(const Case& input, const std::function<void(double)>& geometry_progress) {
   if (auto problems = validate_case(input); !problems.empty()) throw InputError(problems);
   Model m;
   m.resolved = input;
   Case& c = m.resolved;
+  m.spectrum_window_choice = resolve_spectrum_window(c);
   // scheme = "auto" (time domain) builds the lumped-mass track first and decides once it is meshed.
   const bool choose = c.run.scheme == "auto" && !m.frequency_domain();
   bool explicit_scheme = c.run.scheme == "central_difference";
@@ -288,6 +301,7 @@ Model& Model::operator=(Model&& o) noexcept {
   settings = o.settings;
   stable_time_step_s = o.stable_time_step_s;
   scheme_choice = std::move(o.scheme_choice);
+  spectrum_window_choice = std::move(o.spectrum_window_choice);
   bending_wavelength_at_max_frequency_m = o.bending_wavelength_at_max_frequency_m;
   warnings = std::move(o.warnings);
   estimate = std::move(o.estimate);
@@ -295,6 +309,10 @@ Model& Model::operator=(Model&& o) noexcept {
   interaction.track = track.get();
   interaction.vehicle = &vehicle;
   return *this;
+}
+
+signal::Window Model::spectrum_window() const {
+  return resolved.output.spectrum_window == "hann" ? signal::Window::hann : signal::Window::rectangular;
 }
 
 Model build(const Case& c, const std::function<void(double)>& geometry_progress) {

@@ -14,6 +14,7 @@
 
 #include "railnoise/acoustics/sound_model.hpp"
 #include "railnoise/config/case.hpp"
+#include "railnoise/signal/fft.hpp"
 #include "railnoise/contact/hertz.hpp"
 #include "railnoise/core/csv.hpp"
 #include "railnoise/core/error.hpp"
@@ -41,6 +42,7 @@ struct Model {
   dynamics::SolverSettings settings;
   double stable_time_step_s = 0;  // central difference only (0 for newmark)
   std::string scheme_choice;      // run.scheme = "auto": the scheme it chose and why ("" otherwise)
+  std::string spectrum_window_choice;  // output.spectrum_window = "auto": the window and why ("" otherwise)
   double bending_wavelength_at_max_frequency_m = 0;
   std::vector<std::string> warnings;
   ResourceEstimate estimate;  // memory and time the solve and the sound stage will take
@@ -53,6 +55,8 @@ struct Model {
   Model& operator=(const Model&) = delete;
 
   bool frequency_domain() const { return resolved.run.domain == "frequency"; }
+  // The window of the time-domain band spectra (resolved.output.spectrum_window, never "auto").
+  signal::Window spectrum_window() const;
   // Static contact force per wheel (N): the vehicle's weight shared by its wheels.
   double static_wheel_load_N() const { return vehicle.total_weight_N() / vehicle.wheel_dofs.size(); }
 };

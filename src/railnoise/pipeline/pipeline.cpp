@@ -91,7 +91,7 @@ std::future<void> start_rail_radiation(const Model& m) {
 
 field::VibrationField vibration_field(const Model& m, const dynamics::InteractionResult& r) {
   const auto& h = r.field;
-  return field::from_histories(h, time_field_bands(m, h.samples(), h.sampling_rate_Hz));
+  return field::from_histories(h, time_field_bands(m, h.samples(), h.sampling_rate_Hz), m.spectrum_window());
 }
 
 acoustics::SoundResult sound(const Model& m, const field::VibrationField& f, const dynamics::InteractionResult* time,

@@ -345,7 +345,7 @@ std::vector<std::string> unused_input_warnings(const Case& c) {
     for (const char* key : {"run.scheme", "run.time_step", "output.sample_every", "track.element_length",
                             "track.elements_per_wavelength", "track.mass_matrix", "track.roughness_csv",
                             "vehicle.wheel_roughness_csv", "track.roughness_seed", "track.roughness_f_min",
-                            "output.time_history_format"})
+                            "output.time_history_format", "output.spectrum_window"})
       if (given(key)) unused.push_back(key);
     if (!c.output.probes.empty()) unused.push_back("output.probes");
     if (!c.track.support_overrides.empty()) unused.push_back("track.support_overrides");

@@ -56,8 +56,11 @@ json track_json(const Model& m) {
 
 // The automatic choices of the run, as comments of case.resolved.toml.
 std::vector<std::string> resolved_notes(const Model& m) {
-  if (m.scheme_choice.empty()) return {};
-  return {"run.scheme = \"auto\" chose " + m.scheme_choice};
+  std::vector<std::string> notes;
+  if (!m.scheme_choice.empty()) notes.push_back("run.scheme = \"auto\" chose " + m.scheme_choice);
+  if (!m.spectrum_window_choice.empty())
+    notes.push_back("output.spectrum_window = \"auto\" chose " + m.spectrum_window_choice);
+  return notes;
 }
 
 json time_summary(const Model& m, const dynamics::InteractionResult& r, const output::BandTable& spectra) {
@@ -119,7 +122,7 @@ json summary_of(const Model& m, const Solution& s, const acoustics::SoundResult*
     return frequency_summary(m, *s.frequency, *sound);
   }
   json summary = time_summary(m, *s.time,
-                              spectra ? *spectra : output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz));
+                              spectra ? *spectra : output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz, m.spectrum_window()));
   if (sound) {
     summary["sound"] = output::sound_json(*sound);
     if (without) {
@@ -209,7 +212,7 @@ std::vector<std::string> write(const Model& m, const Solution& s, const acoustic
   std::optional<output::BandTable> spectra;  // spectra.csv and summary.json's "spectra": one table
   std::vector<std::string> others;
   if (s.time) {
-    spectra = output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz);
+    spectra = output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz, m.spectrum_window());
     output::write_file_atomic(dir + "/spectra.csv", output::spectra_csv(*spectra, m.resolved.name));
     others = {"spectra.csv", "case.resolved.toml"};
     write_sound(m.resolved, sound, without, dir, others);

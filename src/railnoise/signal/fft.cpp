@@ -299,4 +299,13 @@ std::vector<double> differentiate_spectral(std::span<const double> x, double fs,
                          [&](double f) { return i_omega_power(two_pi * f, times); });
 }
 
+const char* window_name(Window window) {
+  switch (window) {
+    case Window::hann: return "hann";
+    case Window::flat_top: return "flat_top";
+    case Window::rectangular: break;
+  }
+  return "rectangular";
+}
+
 }  // namespace railnoise::signal

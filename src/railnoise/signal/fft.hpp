@@ -53,6 +53,8 @@ enum class Window { rectangular, hann, flat_top };
 // five-term cosine coefficients 0.21557895, 0.41663158, 0.277263158, 0.083578947, 0.006947368
 // (the common "flattopwin" set, scallop loss < 0.01 dB).
 std::vector<double> window_coefficients(Window window, std::size_t n);
+// "rectangular", "hann", "flat_top".
+const char* window_name(Window window);
 
 struct Spectrum {
   std::vector<double> frequency;  // Hz, k·Δf
