@@ -2,6 +2,7 @@
 // Vertical-lateral coupling at the contact (docs/frequency.md, "Vertical and lateral coupling").
 #include "railnoise/frequency/lateral.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "railnoise/core/error.hpp"
@@ -47,6 +48,17 @@ an::LateralWaves lateral_rail_waves(const LateralCoupling& c, double omega) {
 
 an::Mat2 lateral_rail_receptance(const LateralCoupling& c, double w, double xF, double xr) {
   return rail_receptances(c, w, xF, {xr})[0];
+}
+
+std::vector<an::Mat2> lateral_rail_point_receptances(const LateralCoupling& c, double w,
+                                                     const std::vector<double>& xF) {
+  if (!c.discrete || xF.empty()) {
+    std::vector<an::Mat2> out;
+    for (double x : xF) out.push_back(lateral_rail_receptance(c, w, x, x));
+    return out;
+  }
+  const auto [lo, hi] = std::minmax_element(xF.begin(), xF.end());
+  return an::lateral_torsional_discrete_point_receptances(c.rail, supports_around(c, *lo, *hi), {c.support}, w, xF);
 }
 
 std::vector<cplx> lateral_head_transfer(const LateralCoupling& c, double w, double xF,

@@ -33,6 +33,9 @@ struct LateralCoupling {
 // at x_response_m.
 track::analytic::Mat2 lateral_rail_receptance(const LateralCoupling& c, double omega, double x_force_m,
                                               double x_response_m);
+// The point receptances at several load positions (discrete: one factorisation for all).
+std::vector<track::analytic::Mat2> lateral_rail_point_receptances(const LateralCoupling& c, double omega,
+                                                                  const std::vector<double>& x_force_m);
 // The continuous-foundation waves (c.discrete false).
 track::analytic::LateralWaves lateral_rail_waves(const LateralCoupling& c, double omega);
 // Lateral head displacement per lateral head force at the transfer points (EN 15461 lateral TDR).

@@ -9,6 +9,8 @@
 #include <limits>
 #include <numbers>
 
+#include <Eigen/Dense>
+
 #include "railnoise/core/error.hpp"
 #include "railnoise/frequency/checks.hpp"
 
@@ -347,6 +349,12 @@ namespace {
 void check_discrete(const DiscreteTrack& t) {
   check_beam(t.rail, true);
   check_support(t.support);
+  if (t.slab) {
+    check_beam(t.slab->slab, true);
+    require_positive("track.slab.layer_stiffness", t.slab->layer_stiffness_N_per_m2);
+    require_non_negative("track.slab.layer_damping", t.slab->layer_damping_N_s_per_m2);
+    require_non_negative("track.slab.layer_loss_factor", t.slab->layer_loss_factor);
+  }
   require_positive("track.sleeper_spacing", t.sleeper_spacing_m);
   if (t.supports_each_side < 1)
     input_error("track.discrete.supports_each_side", t.supports_each_side, "must be >= 1");
@@ -363,7 +371,82 @@ std::vector<double> support_positions(const DiscreteTrack& t, double x_lo, doubl
   return x;
 }
 
+// Rail on discrete pads on a slab beam on a resilient layer. Unknowns: the pad forces P_n (up on the
+// rail, down on the slab). Rail u_r(x) = g_r(x - x_F) - sum_n g_r(x - x_n) P_n (free Timoshenko rail,
+// Heckl 1995), slab u_s(x) = sum_n g_s(x - x_n) P_n (Timoshenko slab on the layer, a wave sum), pad
+// P_n = k_p* (u_r(x_n) - u_s(x_n)), k_p* = k_p (1 + i eta_p) + i w c_p:
+//   [diag(1/k_p*) + G_r + G_s] P = g_r(x_n - x_F),  G_r,nm = g_r(x_n - x_m), G_s,nm = g_s(x_n - x_m).
+struct SlabSolve {
+  std::vector<double> xs, x_force;
+  Eigen::MatrixXcd P;  // [fastening][load]
+  an::TimoshenkoFreeWaves rail;
+  WaveSum slab;
+  cplx rail_at(double x, std::size_t load) const {
+    cplx u = an::timoshenko_free_receptance(rail, x - x_force[load]);
+    for (std::size_t n = 0; n < xs.size(); ++n)
+      u -= an::timoshenko_free_receptance(rail, x - xs[n]) * P(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(load));
+    return u;
+  }
+  cplx slab_at(double x, std::size_t load) const {
+    cplx u = 0.0;
+    for (std::size_t n = 0; n < xs.size(); ++n)
+      u += slab.receptance(x - xs[n]) * P(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(load));
+    return u;
+  }
+};
+
+// One factorisation for all the load positions (each a column of the right-hand side).
+SlabSolve solve_discrete_slab(const DiscreteTrack& t, double omega, const std::vector<double>& x_force, double lo,
+                              double hi) {
+  const SlabFoundation& f = *t.slab;
+  SlabSolve s;
+  s.xs = support_positions(t, lo, hi);
+  s.x_force = x_force;
+  s.rail = an::timoshenko_free_waves(t.rail, omega);
+  const cplx layer = f.layer_stiffness_N_per_m2 * cplx(1.0, f.layer_loss_factor) + cplx(0.0, omega * f.layer_damping_N_s_per_m2);
+  s.slab = timoshenko_on_foundation_waves(f.slab, layer, omega);
+  const SupportProperties& p = t.support;
+  const cplx kp = p.pad_stiffness_N_per_m * cplx(1.0, p.pad_loss_factor) + cplx(0.0, omega * p.pad_damping_N_s_per_m);
+  const auto n = static_cast<Eigen::Index>(s.xs.size());
+  // The matrix is Toeplitz: g(x_i - x_j) depends on i - j only.
+  std::vector<cplx> g(s.xs.size());
+  for (std::size_t d = 0; d < s.xs.size(); ++d) {
+    const double x = static_cast<double>(d) * t.sleeper_spacing_m;
+    g[d] = an::timoshenko_free_receptance(s.rail, x) + s.slab.receptance(x);
+  }
+  Eigen::MatrixXcd M(n, n);
+  Eigen::MatrixXcd rhs(n, static_cast<Eigen::Index>(x_force.size()));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (std::size_t l = 0; l < x_force.size(); ++l)
+      rhs(i, static_cast<Eigen::Index>(l)) = an::timoshenko_free_receptance(s.rail, s.xs[static_cast<std::size_t>(i)] - x_force[l]);
+    for (Eigen::Index j = 0; j < n; ++j) M(i, j) = g[static_cast<std::size_t>(std::abs(i - j))] + (i == j ? 1.0 / kp : 0.0);
+  }
+  s.P = Eigen::PartialPivLU<Eigen::MatrixXcd>(M).solve(rhs);
+  if (!s.P.allFinite()) throw NumericalError("discrete slab track: the fastening forces are not finite");
+  return s;
+}
+
 }  // namespace
+
+std::vector<DiscreteSlabField> discrete_slab_fields(const DiscreteTrack& t, double omega,
+                                                    const std::vector<double>& x_force_m) {
+  check_discrete(t);
+  require_omega(omega);
+  if (!t.slab) input_error("track.type", "ballasted", "the slab field needs a slab track (DiscreteTrack::slab)");
+  if (x_force_m.empty()) return {};
+  const auto [lo, hi] = std::minmax_element(x_force_m.begin(), x_force_m.end());
+  const SlabSolve s = solve_discrete_slab(t, omega, x_force_m, *lo, *hi);
+  std::vector<DiscreteSlabField> out;
+  for (std::size_t l = 0; l < x_force_m.size(); ++l) {
+    DiscreteSlabField f;
+    f.rail_under_load = s.rail_at(x_force_m[l], l);
+    f.slab_under_load = s.slab_at(x_force_m[l], l);
+    f.fastening_x_m = s.xs;
+    for (double x : s.xs) f.slab_at_fastenings.push_back(s.slab_at(x, l));
+    out.push_back(std::move(f));
+  }
+  return out;
+}
 
 std::vector<double> discrete_load_positions(const DiscreteTrack& t) {
   check_discrete(t);
@@ -383,6 +466,7 @@ std::vector<double> discrete_load_positions(const DiscreteTrack& t) {
 cplx discrete_point_receptance(const DiscreteTrack& t, double omega, double x_force_m) {
   check_discrete(t);
   require_omega(omega);
+  if (t.slab) return solve_discrete_slab(t, omega, {x_force_m}, x_force_m, x_force_m).rail_at(x_force_m, 0);
   const std::vector<double> xs = support_positions(t, x_force_m, x_force_m);
   return an::timoshenko_discrete_receptance(t.rail, xs, {t.support}, omega, x_force_m, {x_force_m})[0];
 }
@@ -395,6 +479,12 @@ std::vector<cplx> discrete_transfer_receptances(const DiscreteTrack& t, double o
   for (double x : x_r) {
     lo = std::min(lo, x);
     hi = std::max(hi, x);
+  }
+  if (t.slab) {
+    const SlabSolve s = solve_discrete_slab(t, omega, {x_force_m}, lo, hi);
+    std::vector<cplx> out;
+    for (double x : x_r) out.push_back(s.rail_at(x, 0));
+    return out;
   }
   const std::vector<double> xs = support_positions(t, lo, hi);
   return an::timoshenko_discrete_receptance(t.rail, xs, {t.support}, omega, x_force_m, x_r);
@@ -424,6 +514,8 @@ std::string rail_model_name(const RailModel& m) {
              (t.support.single_layer ? "_continuous_one_layer" : "_continuous_two_layer");
     }
     std::string operator()(const DiscreteTrack& t) const {
+      if (t.slab) return t.position == LoadPosition::span_averaged ? "timoshenko_discrete_slab_span_averaged"
+                                                                   : "timoshenko_discrete_slab";
       switch (t.position) {
         case LoadPosition::above_sleeper: return "timoshenko_discrete_above_sleeper";
         case LoadPosition::mid_span: return "timoshenko_discrete_mid_span";

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <complex>
+#include <optional>
 #include <span>
 #include <string>
 #include <variant>
@@ -142,6 +143,17 @@ enum class LoadPosition { above_sleeper, mid_span, span_averaged };
 // Supports at x = n L, n = -supports_each_side ... +supports_each_side (and further on the side of
 // an EN 15461 grid). Beyond the last support the rail continues free (infinite), so truncation
 // only removes far supports; it does not reflect.
+//
+// Slab track with discrete fastenings (`slab` set; issue 10, the FE track's model): the supports'
+// pads (support.pad_*, per fastening; the sleeper and ballast are not used) join the rail to a
+// continuous slab beam (Timoshenko, the slab's share per rail) on a continuous resilient layer.
+struct SlabFoundation {
+  BeamProperties slab;                        // per rail
+  double layer_stiffness_N_per_m2 = 0.0;      // per metre of slab
+  double layer_damping_N_s_per_m2 = 0.0;
+  double layer_loss_factor = 0.0;
+};
+
 struct DiscreteTrack {
   BeamProperties rail;
   SupportProperties support;
@@ -149,6 +161,7 @@ struct DiscreteTrack {
   int supports_each_side = 40;
   LoadPosition position = LoadPosition::span_averaged;
   int span_points = 5;  // load positions for span_averaged: midpoints of equal parts of one bay
+  std::optional<SlabFoundation> slab;  // slab track: the pads sit on this slab
 };
 
 // Load positions (m from a support) the model evaluates: 0, L/2, or (j + 1/2) L / span_points.
@@ -158,6 +171,17 @@ cplx discrete_point_receptance(const DiscreteTrack& t, double omega, double x_fo
 // Transfer receptances u(x_r)/F for a load at x_F, supports extended to cover the response points.
 std::vector<cplx> discrete_transfer_receptances(const DiscreteTrack& t, double omega,
                                                 double x_force_m, const std::vector<double>& x_r);
+// Slab track (t.slab), for each load position x_F: the rail's and the slab's displacement per unit
+// rail force under the load and the slab's under each fastening x_n (the fastenings the solve used,
+// supports_each_side beyond the load positions on each side). One factorisation for all loads.
+struct DiscreteSlabField {
+  cplx rail_under_load;  // u_r(x_F)/F
+  cplx slab_under_load;  // u_s(x_F)/F
+  std::vector<double> fastening_x_m;
+  std::vector<cplx> slab_at_fastenings;
+};
+std::vector<DiscreteSlabField> discrete_slab_fields(const DiscreteTrack& t, double omega,
+                                                    const std::vector<double>& x_force_m);
 
 // ---------------------------------------------------------------------------------------------
 // Sleepers

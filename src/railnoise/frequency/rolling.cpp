@@ -28,6 +28,11 @@ const SupportProperties* sleeper_support(const RailModel& m) {
   return nullptr;
 }
 
+const DiscreteTrack* discrete_slab_of(const RailModel& m) {
+  const auto* d = std::get_if<DiscreteTrack>(&m);
+  return d && d->slab ? d : nullptr;
+}
+
 WaveSum continuous_waves(const RailModel& m, double omega) {
   if (const auto* c = std::get_if<ContinuousTrack>(&m)) return continuous_track_waves(*c, omega);
   return slab_track_waves(std::get<SlabTrack>(m), omega);
@@ -71,7 +76,8 @@ struct InteractionSetup {
   double x0;                           // accelerometer position (m)
   std::vector<double> x_resp;          // x0 + xg (m)
   const SupportProperties* sleeper;    // sleeper under the pad, if any
-  const SlabTrack* slab;               // slab track, if it is one
+  const SlabTrack* slab;               // continuous slab track, if it is one
+  const DiscreteTrack* discrete_slab;  // slab track with discrete fastenings, if it is one
   const LateralCoupling* lateral;      // lateral-torsional rail, if coupled
   int np;                              // points per band
   double inv_np, inv_nl;               // 1/np, 1/(number of load positions)
@@ -111,7 +117,8 @@ InteractionSetup make_setup(const WheelModel& wheel, double kH, const RailModel&
   const double inv_np = 1.0 / np;
   const double inv_nl = 1.0 / static_cast<double>(load_x.size());
   return {wheel, rail, aC, discrete, std::move(xg), std::move(load_x), x0, std::move(x_resp),
-          sleeper_support(rail), std::get_if<SlabTrack>(&rail), opt.lateral ? &*opt.lateral : nullptr,
+          sleeper_support(rail), std::get_if<SlabTrack>(&rail), discrete_slab_of(rail),
+          opt.lateral ? &*opt.lateral : nullptr,
           np, inv_np, inv_nl};
 }
 
@@ -145,14 +152,38 @@ void sample_continuous_lateral(const InteractionSetup& c, int i, double w, cplx 
   }
 }
 
+// The slab under discrete fastenings at frequency i (mean over the load positions): its velocity
+// under the load relative to the rail's, T2 = |u_s(x_F)/u_r(x_F)|^2, and the energy-equivalent
+// decay of the slab field from the fastenings, beta_s = |u_s(x_F)|^2 / (L sum_n |u_s(x_n)|^2)
+// (an exponential field e^{-2 beta |x|} has the integral 1/beta).
+// Returns the rail's point receptance at each load position (the same solve).
+std::vector<cplx> sample_discrete_slab_field(const InteractionSetup& c, int i, double w, BandSamples& b) {
+  const DiscreteTrack& d = *c.discrete_slab;
+  double T2 = 0.0, under = 0.0, sum = 0.0;
+  std::vector<cplx> point;
+  for (const DiscreteSlabField& f : discrete_slab_fields(d, w, c.load_x)) {
+    point.push_back(f.rail_under_load);
+    T2 += std::norm(f.slab_under_load / f.rail_under_load) * c.inv_nl;
+    under += std::norm(f.slab_under_load);
+    for (const cplx& u : f.slab_at_fastenings) sum += std::norm(u) * d.sleeper_spacing_m;
+  }
+  b.T2[i] = T2;
+  b.bs[i] = under / sum;
+  return point;
+}
+
 // Frequency i of a discrete-support rail: contact response averaged over the load positions.
 void sample_discrete(const InteractionSetup& c, int i, double w, cplx aW, BandSamples& b) {
   const auto& d = std::get<DiscreteTrack>(c.rail);
-  for (double xF : c.load_x) {
-    const cplx aR = discrete_point_receptance(d, w, xF);
+  const std::vector<cplx> slab_points =
+      c.discrete_slab ? sample_discrete_slab_field(c, i, w, b) : std::vector<cplx>{};
+  const std::vector<track::analytic::Mat2> lateral_points =
+      c.lateral ? lateral_rail_point_receptances(*c.lateral, w, c.load_x) : std::vector<track::analytic::Mat2>{};
+  for (std::size_t l = 0; l < c.load_x.size(); ++l) {
+    const double xF = c.load_x[l];
+    const cplx aR = c.discrete_slab ? slab_points[l] : discrete_point_receptance(d, w, xF);
     if (c.lateral) {
-      const auto r = coupled_contact_response(aW, c.wheel.unsprung_mass_kg, aR,
-                                              lateral_rail_receptance(*c.lateral, w, xF, xF), c.aC, *c.lateral, w);
+      const auto r = coupled_contact_response(aW, c.wheel.unsprung_mass_kg, aR, lateral_points[l], c.aC, *c.lateral, w);
       add_coupled(r, c.inv_nl, i, b);
       continue;
     }
@@ -285,7 +316,7 @@ void append_band(InteractionSpectra& s, const signal::Band& band, BandSamples b,
   s.rail_v2.push_back(std::move(b.R2));
   s.beta_per_m.push_back(std::move(beta));
   s.sleeper_T2.push_back(std::move(b.T2));
-  if (c.slab) s.sleeper_beta_per_m.push_back(std::move(b.bs));
+  if (c.slab || c.discrete_slab) s.sleeper_beta_per_m.push_back(std::move(b.bs));
   s.decay_rate_dB_per_m.push_back(dr_used);
   s.decay_rate_wave_dB_per_m.push_back(dr_w);
   s.decay_rate_energy_dB_per_m.push_back(dr_e);
@@ -306,11 +337,11 @@ InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const
   s.rail_model = rail_model_name(rail);
   // Slab track: the "sleeper" field is the slab under the rail, through the slab/rail
   // displacement ratio at the load, decaying along the track like the rail.
-  s.has_sleepers = c.sleeper != nullptr || c.slab != nullptr;
+  s.has_sleepers = c.sleeper != nullptr || c.slab != nullptr || c.discrete_slab != nullptr;
   s.en15461_floor_dB_per_m = en15461_floor_dB_per_m(c.xg);
   s.has_lateral = c.lateral != nullptr;
   s.decay_used = opt.decay == DecaySource::automatic
-                     ? (c.discrete ? DecaySource::en15461 : DecaySource::propagating_wave)
+                     ? (c.discrete ? DecaySource::en15461 : DecaySource::energy)
                      : opt.decay;
 
   for (const signal::Band& band : bands.bands) append_band(s, band, sample_band(c, band), c);

@@ -19,36 +19,36 @@ using namespace railnoise::frequency;
 
 namespace {
 
+// The FE track's model in closed form: the Timoshenko rail on discrete supports (ballasted: pad,
+// sleeper, ballast; slab: pads at the fastener spacing on a Timoshenko slab beam on the resilient
+// layer), span-averaged load positions. The dashpots enter as i w c at every frequency.
 RailModel rail_model(const Model& pr) {
   const auto& c = pr.resolved;
-  const auto beam = track::analytic_beam(pr.rail);
-  const auto sup = track::analytic_support(c.track.support);
-  if (c.track.type == "slab") {
-    // The pads' and layer's dashpots enter as i w c at every frequency, as in the FE track.
-    const double s = c.track.sleeper_spacing_m;
-    const auto& so = c.track.slab;
-    SlabTrack t;
-    t.rail = beam;
-    t.pad_stiffness_N_per_m2 = c.track.support.pad_stiffness_N_per_m / s;
-    t.pad_loss_factor = c.track.support.pad_loss_factor;
-    t.pad_damping_N_s_per_m2 = c.track.support.pad_damping_N_s_per_m / s;
-    t.slab_bending_stiffness_N_m2 = so.youngs_modulus_Pa * so.width_m * std::pow(so.thickness_m, 3) / 12.0;
-    t.slab_mass_per_m_kg = so.density_kg_per_m3 * so.width_m * so.thickness_m;
-    t.layer_stiffness_N_per_m2 = so.layer_stiffness_N_per_m2;
-    t.layer_damping_N_s_per_m2 = so.layer_damping_N_s_per_m2;
-    t.fastener_spacing_m = s;
-    return t;
-  }
   DiscreteTrack t;
-  t.rail = beam;
-  t.support = sup;
+  t.rail = track::analytic_beam(pr.rail);
+  t.support = track::analytic_support(c.track.support);
   t.sleeper_spacing_m = c.track.sleeper_spacing_m;
   t.position = LoadPosition::span_averaged;
+  if (c.track.type == "slab") {
+    // As the FE slab (pipeline/track_build.cpp slab_of): a rectangular strip, shear coefficient 5/6.
+    const auto& so = c.track.slab;
+    SlabFoundation f;
+    f.slab.youngs_modulus_Pa = so.youngs_modulus_Pa;
+    f.slab.shear_modulus_Pa = so.youngs_modulus_Pa / (2.0 * (1.0 + so.poisson_ratio));
+    f.slab.density_kg_per_m3 = so.density_kg_per_m3;
+    f.slab.area_m2 = so.width_m * so.thickness_m;
+    f.slab.second_moment_m4 = so.width_m * std::pow(so.thickness_m, 3) / 12.0;
+    f.slab.shear_coefficient = 5.0 / 6.0;
+    f.layer_stiffness_N_per_m2 = so.layer_stiffness_N_per_m2;
+    f.layer_damping_N_s_per_m2 = so.layer_damping_N_s_per_m2;
+    t.slab = f;
+    t.support.single_layer = true;  // the pad's other end is the slab, not a sleeper on ballast
+  }
   return t;
 }
 
-// The lateral-torsional rail under the same supports (issue 10): discrete for ballasted track,
-// a continuous foundation of the pads on a laterally rigid slab for slab track.
+// The lateral-torsional rail under the same supports (issue 10): discrete supports; on slab track
+// the lateral and roll pads sit on a slab that is rigid laterally and in roll.
 std::optional<LateralCoupling> lateral_coupling(const Model& pr, double kH) {
   const auto& c = pr.resolved;
   if (!c.track.lateral) return std::nullopt;
@@ -57,8 +57,8 @@ std::optional<LateralCoupling> lateral_coupling(const Model& pr, double kH) {
   lc.rail = track::analytic_lateral_beam(pr.rail, ls);
   lc.support = track::analytic_lateral_support(c.track.support, pr.rail.foot_width_m);
   lc.sleeper_spacing_m = c.track.sleeper_spacing_m;
-  lc.discrete = c.track.type != "slab";
-  if (!lc.discrete) lc.support.rigid_sleeper = true;
+  lc.discrete = true;
+  if (c.track.type == "slab") lc.support.rigid_sleeper = true;
   lc.contact_offset_m = c.contact.lateral_offset_m;
   lc.contact_height_m = ls.contact_height_m;
   if (c.contact.lateral == "spring") {

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <unordered_map>
 #include <numbers>
 #include <string>
 
@@ -197,6 +198,13 @@ std::vector<cplx> timoshenko_discrete_receptance(const BeamProperties& b,
   //   u(x) = g(x - x_F) - sum_n K_n g(x - x_n) u_n,
   // collocated at the supports: sum_n [delta_mn + g(x_m - x_n) K_n] u_n = g(x_m - x_F)
   // (Heckl 1995; reference §3.2).
+  // The supports are usually evenly spaced: the matrix needs g at few distinct separations.
+  std::unordered_map<long long, cplx> memo;
+  auto g_between = [&](double x) {
+    const long long key = std::llround(x * 1e9);  // separations equal to 1 nm share one value
+    if (const auto it = memo.find(key); it != memo.end()) return it->second;
+    return memo.emplace(key, timoshenko_free_receptance(w, x)).first->second;
+  };
   Eigen::VectorXcd u(static_cast<Eigen::Index>(n));
   if (n > 0) {
     Eigen::MatrixXcd M(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
@@ -206,7 +214,7 @@ std::vector<cplx> timoshenko_discrete_receptance(const BeamProperties& b,
       rhs(ii) = timoshenko_free_receptance(w, support_x_m[i] - x_force_m);
       for (std::size_t j = 0; j < n; ++j) {
         M(ii, static_cast<Eigen::Index>(j)) =
-            timoshenko_free_receptance(w, support_x_m[i] - support_x_m[j]) * K[j] +
+            g_between(support_x_m[i] - support_x_m[j]) * K[j] +
             (i == j ? 1.0 : 0.0);
       }
     }

@@ -26,6 +26,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <unordered_map>
 #include <numbers>
 #include <string>
 
@@ -203,50 +204,83 @@ LateralWaves lateral_torsional_waves(const LateralBeamProperties& b, cplx sy, cp
   return w;
 }
 
-std::vector<Mat2> lateral_torsional_discrete_receptance(
-    const LateralBeamProperties& b, const std::vector<double>& xs,
-    const std::vector<LateralSupportProperties>& supports, double omega, double xF,
-    const std::vector<double>& x_r) {
+namespace {
+
+// The discrete-support solve for several load positions at once (one factorisation): the support
+// displacements U (2 per support, 2 columns per load), and the pieces to evaluate the response.
+struct LateralDiscreteSolve {
+  LateralWaves g;
+  std::vector<double> xs, xF;
+  std::vector<Eigen::Matrix2cd> K;
+  Eigen::MatrixXcd U;
+  std::unordered_map<long long, Eigen::Matrix2cd> memo;
+  // The supports are usually evenly spaced: the matrix needs G at few distinct separations.
+  Eigen::Matrix2cd G(double x) {
+    const long long key = std::llround(x * 1e9);  // separations equal to 1 nm share one value
+    if (const auto it = memo.find(key); it != memo.end()) return it->second;
+    const Mat2 m = g.receptance(x);
+    Eigen::Matrix2cd r;
+    r << m.vv, m.vp, m.pv, m.pp;
+    memo.emplace(key, r);
+    return r;
+  }
+  Mat2 response(double x, std::size_t load) {
+    Eigen::Matrix2cd r = G(x - xF[load]);
+    for (std::size_t j = 0; j < xs.size(); ++j)
+      r -= G(x - xs[j]) * K[j] * U.block<2, 2>(static_cast<Eigen::Index>(2 * j), static_cast<Eigen::Index>(2 * load));
+    return Mat2{r(0, 0), r(0, 1), r(1, 0), r(1, 1)};
+  }
+};
+
+LateralDiscreteSolve solve_lateral_discrete(const LateralBeamProperties& b, const std::vector<double>& xs,
+                                            const std::vector<LateralSupportProperties>& supports, double omega,
+                                            const std::vector<double>& xF) {
   const std::size_t n = xs.size();
   if (supports.size() != 1 && supports.size() != n)
     throw_input_error("track.supports", fmt::format("{}", supports.size()),
                       fmt::format("give one support description or one per support position ({})", n));
-  const LateralWaves g = lateral_torsional_waves(b, 0.0, 0.0, omega);
+  LateralDiscreteSolve s{lateral_torsional_waves(b, 0.0, 0.0, omega), xs, xF, {}, {}, {}};
   const double hf = b.foot_offset_m;
   // Support stiffness in (v, phi): S^T diag(K_y, K_phi) S with S = [[1, -h_f], [0, 1]].
-  std::vector<Eigen::Matrix2cd> K(n);
+  s.K.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     const auto k = lateral_support_dynamic_stiffness(supports.size() == 1 ? supports[0] : supports[j], omega);
-    K[j] << k[0], -hf * k[0], -hf * k[0], hf * hf * k[0] + k[1];
+    s.K[j] << k[0], -hf * k[0], -hf * k[0], hf * hf * k[0] + k[1];
   }
-  auto G = [&](double x) {
-    const Mat2 m = g.receptance(x);
-    Eigen::Matrix2cd r;
-    r << m.vv, m.vp, m.pv, m.pp;
-    return r;
-  };
-  // u_m + sum_n G(x_m - x_n) K_n u_n = G(x_m - x_F), for both unit loads (columns) at once.
-  const auto N = static_cast<Eigen::Index>(2 * n);
-  Eigen::MatrixXcd U(N, 2);
-  if (n > 0) {
-    Eigen::MatrixXcd M = Eigen::MatrixXcd::Identity(N, N);
-    Eigen::MatrixXcd rhs(N, 2);
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto ii = static_cast<Eigen::Index>(2 * i);
-      rhs.block<2, 2>(ii, 0) = G(xs[i] - xF);
-      for (std::size_t j = 0; j < n; ++j)
-        M.block<2, 2>(ii, static_cast<Eigen::Index>(2 * j)) += G(xs[i] - xs[j]) * K[j];
-    }
-    U = Eigen::PartialPivLU<Eigen::MatrixXcd>(M).solve(rhs);
-    if (!U.allFinite()) throw NumericalError("lateral-torsional discrete-support solve produced non-finite values");
+  // u_m + sum_n G(x_m - x_n) K_n u_n = G(x_m - x_F), for both unit loads (columns) of every load.
+  const auto N = static_cast<Eigen::Index>(2 * n), nl = static_cast<Eigen::Index>(2 * xF.size());
+  s.U = Eigen::MatrixXcd::Zero(N, nl);
+  if (n == 0) return s;
+  Eigen::MatrixXcd M = Eigen::MatrixXcd::Identity(N, N);
+  Eigen::MatrixXcd rhs(N, nl);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto ii = static_cast<Eigen::Index>(2 * i);
+    for (std::size_t l = 0; l < xF.size(); ++l) rhs.block<2, 2>(ii, static_cast<Eigen::Index>(2 * l)) = s.G(xs[i] - xF[l]);
+    for (std::size_t j = 0; j < n; ++j) M.block<2, 2>(ii, static_cast<Eigen::Index>(2 * j)) += s.G(xs[i] - xs[j]) * s.K[j];
   }
+  s.U = Eigen::PartialPivLU<Eigen::MatrixXcd>(M).solve(rhs);
+  if (!s.U.allFinite()) throw NumericalError("lateral-torsional discrete-support solve produced non-finite values");
+  return s;
+}
+
+}  // namespace
+
+std::vector<Mat2> lateral_torsional_discrete_receptance(
+    const LateralBeamProperties& b, const std::vector<double>& xs,
+    const std::vector<LateralSupportProperties>& supports, double omega, double xF,
+    const std::vector<double>& x_r) {
+  LateralDiscreteSolve s = solve_lateral_discrete(b, xs, supports, omega, {xF});
   std::vector<Mat2> out;
-  for (double x : x_r) {
-    Eigen::Matrix2cd r = G(x - xF);
-    for (std::size_t j = 0; j < n; ++j)
-      r -= G(x - xs[j]) * K[j] * U.block<2, 2>(static_cast<Eigen::Index>(2 * j), 0);
-    out.push_back(Mat2{r(0, 0), r(0, 1), r(1, 0), r(1, 1)});
-  }
+  for (double x : x_r) out.push_back(s.response(x, 0));
+  return out;
+}
+
+std::vector<Mat2> lateral_torsional_discrete_point_receptances(
+    const LateralBeamProperties& b, const std::vector<double>& xs,
+    const std::vector<LateralSupportProperties>& supports, double omega, const std::vector<double>& xF) {
+  LateralDiscreteSolve s = solve_lateral_discrete(b, xs, supports, omega, xF);
+  std::vector<Mat2> out;
+  for (std::size_t l = 0; l < xF.size(); ++l) out.push_back(s.response(xF[l], l));
   return out;
 }
 

@@ -82,5 +82,9 @@ std::vector<Mat2> lateral_torsional_discrete_receptance(
     const LateralBeamProperties& b, const std::vector<double>& support_x_m,
     const std::vector<LateralSupportProperties>& supports, double omega, double x_force_m,
     const std::vector<double>& x_response_m);
+// The point receptance matrices at several load positions x_F (one factorisation for all).
+std::vector<Mat2> lateral_torsional_discrete_point_receptances(
+    const LateralBeamProperties& b, const std::vector<double>& support_x_m,
+    const std::vector<LateralSupportProperties>& supports, double omega, const std::vector<double>& x_force_m);
 
 }  // namespace railnoise::track::analytic
