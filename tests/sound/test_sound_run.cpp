@@ -67,7 +67,8 @@ TEST(SoundRun, RadiatedPowerStaysBelowTheMechanicalInput) {
 TEST(SoundRun, FlatRaisesTheNoiseAboveNotBelow250Hz) {
   // 2 m of travel: T = 48 ms, bands from 50 Hz are resolved.
   const auto with = run_flat_case({}, "-1 m", "2 m");
-  const auto without = run_flat_case({"vehicle.flats=[]"}, "-1 m", "2 m");
+  // The same (rectangular) periodogram for both: without flats "auto" would pick the Hann window.
+  const auto without = run_flat_case({"vehicle.flats=[]", "output.spectrum_window=\"rectangular\""}, "-1 m", "2 m");
   const auto a = pipeline::sound(with.pr, with.r), b = pipeline::sound(without.pr, without.r);
   ASSERT_FALSE(a.receivers.empty());
   const auto& ra = a.receivers[0];

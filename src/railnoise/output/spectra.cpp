@@ -177,14 +177,14 @@ std::string method_description(const BandTable& t) {
   std::string m;
   if (t.method == BandMethod::fft)
     m = fmt::format("{} band levels (IEC 61260-1, base 10, exact band edges, nominal labels) by the FFT/PSD "
-                    "method: one {} periodogram of {} ({} samples, T = {:.6g} s, "
+                    "method: one {} of {} ({} samples, T = {:.6g} s, "
                     "resolution 1/T = {:.6g} Hz) integrated between the exact band edges with partial-bin "
                     "redistribution",
                     kind,
                     t.window == signal::Window::hann
-                        ? "Hann-window (power-corrected: a stationary signal's mean square is kept; no leakage of the "
-                          "low-frequency motion into the high bands)"
-                        : "rectangular-window (Parseval-exact)",
+                        ? "Hann-window periodogram (power-corrected: a stationary signal's mean square is kept; no "
+                          "leakage of the low-frequency motion into the high bands)"
+                        : "rectangular-window periodogram (Parseval-exact)",
                     t.time_span, t.samples, t.duration_s, t.duration_s > 0 ? 1.0 / t.duration_s : 0.0);
   else
     m = fmt::format("{} band levels (IEC 61260-1, base 10, nominal labels) by the multirate 6th/8th-order "
