@@ -27,6 +27,11 @@ void visit(FieldVisitor& v, RunOptions& o) {
   v.text("domain", o.domain, {"time", "frequency"},
          "time: the nonlinear time-domain engine (impacts, roughness); frequency: the linear frequency-domain "
          "rolling-noise model (receptances, roughness, contact filter; docs/frequency.md), same outputs of sound");
+  v.text("rail_model", o.rail_model, {"beam", "waveguide"},
+         "run.domain = \"frequency\" only: the rail of the rolling-noise path. beam: the analytic Timoshenko beams "
+         "(vertical, and lateral-torsional with track.lateral); waveguide: the SAFE model of the section ([waveguide] "
+         "mesh keys, waveguide.support continuous or discrete; ballasted track only), which adds the section's "
+         "deformation (web bending, foot flapping) and the vertical-lateral cross receptance (docs/frequency.md)");
   v.text("scheme", o.scheme, {"auto", "newmark", "central_difference"},
          "time integration: newmark (average acceleration, unconditionally stable), "
          "central_difference (explicit, lumped mass, seed 000's scheme) or auto: central_difference "

@@ -46,6 +46,7 @@ struct RunOptions {
   std::optional<double> threads;              // speed study: points at a time; auto (nullopt): the cores
   std::vector<double> speeds_m_per_s;         // speed study: one run per speed (empty: run.speed only)
   std::string domain = "time";                // time | frequency (rolling noise from roughness)
+  std::string rail_model = "beam";            // frequency domain: beam | waveguide (docs/frequency.md §8)
   std::string max_memory = "auto";            // memory budget ("8 GiB"); auto: half the machine's
 };
 

@@ -68,15 +68,20 @@ Mat2c rail_contact_matrix(cplx av, const an::Mat2& G, double e, double h) {
 
 CoupledContactResponse coupled_contact_response(cplx aW, double M, cplx av, const an::Mat2& G, cplx aC,
                                                 const LateralCoupling& c, double w) {
-  require_positive("wheel.unsprung_mass", M);
   const Mat2c AR = rail_contact_matrix(av, G, c.contact_offset_m, c.contact_height_m);
+  return coupled_contact_response(aW, M, AR, {av, 0.0}, aC, c.contact_stiffness_N_per_m, w);
+}
+
+CoupledContactResponse coupled_contact_response(cplx aW, double M, const Mat2c& AR, const std::array<cplx, 2>& rad,
+                                                cplx aC, std::optional<double> ky, double w) {
+  require_positive("wheel.unsprung_mass", M);
   const cplx aWy = -1.0 / (M * w * w);
   std::array<cplx, 2> F{};
-  if (c.contact_stiffness_N_per_m) {
-    require_positive("contact.lateral_stiffness", *c.contact_stiffness_N_per_m);
+  if (ky) {
+    require_positive("contact.lateral_stiffness", *ky);
     // (A_W + A_R + A_C) F = (1, 0)^T by Cramer's rule.
     const cplx a = aW + AR[0][0] + aC, b = AR[0][1], cc = AR[1][0];
-    const cplx d = aWy + AR[1][1] + 1.0 / *c.contact_stiffness_N_per_m;
+    const cplx d = aWy + AR[1][1] + 1.0 / *ky;
     const cplx det = a * d - b * cc;
     if (det == cplx(0.0, 0.0)) throw NumericalError("coupled contact: singular receptance sum (add damping)");
     F = {d / det, -cc / det};
@@ -86,7 +91,7 @@ CoupledContactResponse coupled_contact_response(cplx aW, double M, cplx av, cons
   CoupledContactResponse r;
   r.force = F;
   r.rail_velocity = {kI * w * (AR[0][0] * F[0] + AR[0][1] * F[1]), kI * w * (AR[1][0] * F[0] + AR[1][1] * F[1])};
-  r.rail_vertical_beam_velocity = kI * w * av * F[0];
+  r.rail_vertical_beam_velocity = kI * w * (rad[0] * F[0] + rad[1] * F[1]);
   r.wheel_axial_velocity = kI * w * aWy * F[1];
   r.wheel_vertical_velocity = kI * w * aW * F[0];
   return r;

@@ -15,7 +15,7 @@
 
 namespace railnoise::frequency {
 
-using Mat2c = std::array<std::array<cplx, 2>, 2>;  // [row][column], index 0 vertical, 1 lateral
+// Mat2c (receptance.hpp): [row][column], index 0 vertical, 1 lateral.
 
 // The lateral-torsional rail and how the contact sits on it.
 struct LateralCoupling {
@@ -57,5 +57,10 @@ struct CoupledContactResponse {
 CoupledContactResponse coupled_contact_response(cplx alpha_wheel, double wheel_mass_kg, cplx alpha_vertical,
                                                 const track::analytic::Mat2& G, cplx alpha_contact,
                                                 const LateralCoupling& c, double omega);
+// The same from the rail's contact matrix A_R itself (a sampled rail) and the radiating vertical
+// displacement per contact force (rail_vertical_beam_velocity = i w radiating . F).
+CoupledContactResponse coupled_contact_response(cplx alpha_wheel, double wheel_mass_kg, const Mat2c& A_R,
+                                                const std::array<cplx, 2>& radiating, cplx alpha_contact,
+                                                std::optional<double> lateral_contact_stiffness_N_per_m, double omega);
 
 }  // namespace railnoise::frequency

@@ -432,12 +432,17 @@ std::string rail_model_name(const RailModel& m) {
       return "timoshenko_discrete";
     }
     std::string operator()(const SlabTrack&) const { return "slab_track"; }
+    std::string operator()(const SampledTrack& t) const { return t.name; }
   };
   return std::visit(V{}, m);
 }
 
-const BeamProperties& rail_of(const RailModel& m) {
-  return std::visit([](const auto& t) -> const BeamProperties& { return t.rail; }, m);
+const RailSample& SampledTrack::at(double f_Hz) const {
+  const auto it = std::lower_bound(samples.begin(), samples.end(), f_Hz * (1 - 1e-9),
+                                   [](const RailSample& s, double f) { return s.f_Hz < f; });
+  if (it == samples.end() || std::abs(it->f_Hz - f_Hz) > 1e-9 * f_Hz)
+    throw NumericalError(fmt::format("the sampled rail ({}) has no receptances at {:.6g} Hz", name, f_Hz));
+  return *it;
 }
 
 double bay_length_m(const RailModel& m) {
@@ -445,6 +450,7 @@ double bay_length_m(const RailModel& m) {
     double operator()(const ContinuousTrack& t) const { return t.sleeper_spacing_m; }
     double operator()(const DiscreteTrack& t) const { return t.sleeper_spacing_m; }
     double operator()(const SlabTrack& t) const { return t.fastener_spacing_m; }
+    double operator()(const SampledTrack& t) const { return t.sleeper_spacing_m; }
   };
   return std::visit(V{}, m);
 }

@@ -8,6 +8,7 @@
 // Y = i omega alpha. A wave e^{-i kappa |x|} travels/decays away from the load, so Im kappa <= 0.
 #pragma once
 
+#include <array>
 #include <complex>
 #include <span>
 #include <string>
@@ -166,10 +167,43 @@ std::vector<cplx> discrete_transfer_receptances(const DiscreteTrack& t, double o
 // Single layer (rigid base): 0.
 cplx sleeper_transmissibility(const SupportProperties& s, double omega);
 
+// ---------------------------------------------------------------------------------------------
+// Rail receptances computed by another model (the waveguide FE of the section, in pipeline)
+// ---------------------------------------------------------------------------------------------
+using Mat2c = std::array<std::array<cplx, 2>, 2>;  // [row][column], index 0 vertical, 1 lateral
+
+// One sampled frequency. Force directions: vertical downwards (as the wheel pushes), lateral +y;
+// displacements positive along the forces.
+struct RailSample {
+  double f_Hz = 0.0;
+  // Per load position (SampledTrack::load_x_m): the 2 x 2 receptance of the contact point (the rail's
+  // contact displacement per contact force), and the radiating vertical displacement of the section
+  // per (F_z, F_y) at the contact.
+  std::vector<Mat2c> contact;
+  std::vector<std::array<cplx, 2>> radiating;
+  // EN 15461 grid (SampledTrack::grid_m from grid_load_x_m): radiating vertical per vertical force,
+  // lateral contact displacement per lateral force.
+  std::vector<cplx> transfer_vertical, transfer_lateral;
+};
+
+// The receptances at exactly the frequencies interaction_spectra samples (interaction_sample_frequencies).
+struct SampledTrack {
+  std::string name;                  // rail_model_name
+  SupportProperties support;         // sleeper transmissibility (single_layer: no sleepers)
+  double sleeper_spacing_m = 0.6;    // bay length of the grid
+  bool discrete = false;             // discrete supports (decay: EN 15461 only either way)
+  bool lateral = false;              // the contact matrices' lateral entries are filled
+  std::vector<double> load_x_m;      // load positions (m from a support), averaged with equal weights
+  double grid_load_x_m = 0.0;        // the EN 15461 grid's force position
+  std::vector<double> grid_m;        // grid offsets from it (m)
+  std::vector<RailSample> samples;   // ascending f
+  // The sample at f (relative tolerance 1e-9); NumericalError when there is none.
+  const RailSample& at(double f_Hz) const;
+};
+
 // Any of the rail models.
-using RailModel = std::variant<ContinuousTrack, DiscreteTrack, SlabTrack>;
+using RailModel = std::variant<ContinuousTrack, DiscreteTrack, SlabTrack, SampledTrack>;
 std::string rail_model_name(const RailModel& m);
-const BeamProperties& rail_of(const RailModel& m);
 // Bay length for the EN 15461 grid (sleeper / fastener spacing).
 double bay_length_m(const RailModel& m);
 

@@ -25,6 +25,7 @@ bool is_discrete(const RailModel& m) { return std::holds_alternative<DiscreteTra
 const SupportProperties* sleeper_support(const RailModel& m) {
   if (const auto* c = std::get_if<ContinuousTrack>(&m)) return c->support.single_layer ? nullptr : &c->support;
   if (const auto* d = std::get_if<DiscreteTrack>(&m)) return d->support.single_layer ? nullptr : &d->support;
+  if (const auto* d = std::get_if<SampledTrack>(&m)) return d->support.single_layer ? nullptr : &d->support;
   return nullptr;
 }
 
@@ -41,6 +42,17 @@ void check_bands(const signal::BandSet& bands) {
 }
 }  // namespace
 
+double band_sample_frequency(const signal::Band& band, int i, int points_per_band) {
+  return band.lower + (i + 0.5) * (band.upper - band.lower) / points_per_band;
+}
+
+std::vector<double> interaction_sample_frequencies(const signal::BandSet& bands, int points_per_band) {
+  std::vector<double> f;
+  for (const auto& band : bands.bands)
+    for (int i = 0; i < points_per_band; ++i) f.push_back(band_sample_frequency(band, i, points_per_band));
+  return f;
+}
+
 ContactResponse contact_response(cplx aW, cplx aR, cplx aC, double omega) {
   detail::require_omega(omega);
   ContactResponse r{aW, aR, aC, 0.0, 0.0, 0.0};
@@ -55,6 +67,11 @@ ContactResponse contact_response(cplx aW, cplx aR, cplx aC, double omega) {
 
 cplx rail_point_receptance(const RailModel& rail, double omega, double x_force_m) {
   if (const auto* d = std::get_if<DiscreteTrack>(&rail)) return discrete_point_receptance(*d, omega, x_force_m);
+  if (const auto* t = std::get_if<SampledTrack>(&rail)) {
+    for (std::size_t k = 0; k < t->load_x_m.size(); ++k)
+      if (std::abs(t->load_x_m[k] - x_force_m) < 1e-9) return t->at(omega / (2 * std::numbers::pi)).contact[k][0][0];
+    input_error("rail.load_position", x_force_m, fmt::format("the sampled rail ({}) has no receptance at this load position", t->name));
+  }
   return continuous_waves(rail, omega).receptance(0.0);
 }
 
@@ -73,6 +90,7 @@ struct InteractionSetup {
   const SupportProperties* sleeper;    // sleeper under the pad, if any
   const SlabTrack* slab;               // slab track, if it is one
   const LateralCoupling* lateral;      // lateral-torsional rail, if coupled
+  const SampledTrack* sampled;         // receptances of another model (waveguide), if it is one
   int np;                              // points per band
   double inv_np, inv_nl;               // 1/np, 1/(number of load positions)
 };
@@ -85,13 +103,33 @@ struct BandSamples {
   std::vector<double> A2y;  // lateral EN 15461 transfer (lateral head force -> lateral head)
 };
 
+// A sampled rail must carry what the options ask for: the same EN 15461 grid, the lateral entries
+// when the contact is coupled laterally, and sizes that match.
+void check_sampled(const SampledTrack& t, const std::vector<double>& xg, bool lateral) {
+  if (t.load_x_m.empty()) input_error("rail.load_positions", 0.0, fmt::format("the sampled rail ({}) has no load position", t.name));
+  bool same = t.grid_m.size() == xg.size();
+  for (std::size_t n = 0; same && n < xg.size(); ++n) same = std::abs(t.grid_m[n] - xg[n]) <= 1e-9 * (1 + std::abs(xg[n]));
+  if (!same)
+    input_error("frequency.en15461_grid", static_cast<double>(xg.size()),
+                fmt::format("the sampled rail ({}) was computed on another EN 15461 grid ({} points)", t.name, t.grid_m.size()));
+  if (lateral && !t.lateral)
+    input_error("track.lateral", 1.0, fmt::format("the sampled rail ({}) has no lateral receptances", t.name));
+  for (const RailSample& r : t.samples)
+    if (r.contact.size() != t.load_x_m.size() || r.radiating.size() != t.load_x_m.size() ||
+        r.transfer_vertical.size() != xg.size() || (t.lateral && r.transfer_lateral.size() != xg.size()))
+      input_error("rail.samples", r.f_Hz, fmt::format("the sampled rail ({}): a sample of the wrong size", t.name));
+}
+
 InteractionSetup make_setup(const WheelModel& wheel, double kH, const RailModel& rail,
                             const InteractionOptions& opt) {
   const cplx aC = contact_receptance(kH);
   const bool discrete = is_discrete(rail);
-  if (discrete && (opt.decay == DecaySource::propagating_wave || opt.decay == DecaySource::energy))
+  const auto* sampled = std::get_if<SampledTrack>(&rail);
+  if ((discrete || sampled) && (opt.decay == DecaySource::propagating_wave || opt.decay == DecaySource::energy))
     input_error("frequency.decay", opt.decay == DecaySource::energy ? "energy" : "propagating_wave",
-                "the discrete-support rail has no single wave; use en15461 (or automatic)");
+                discrete ? "the discrete-support rail has no single wave; use en15461 (or automatic)"
+                         : "the sampled (waveguide) rail gives its field by EN 15461 on its transfer receptances; use "
+                           "en15461 (or automatic)");
 
   const double L = bay_length_m(rail);
   require_positive("track.bay_length", L);
@@ -103,7 +141,11 @@ InteractionSetup make_setup(const WheelModel& wheel, double kH, const RailModel&
   std::vector<double> load_x = {0.0};
   if (const auto* d = std::get_if<DiscreteTrack>(&rail)) load_x = discrete_load_positions(*d);
   // EN 15461: accelerometer at mid-bay x_0, hammer at x_0 + x_n (reciprocity: force at x_0).
-  const double x0 = discrete ? 0.5 * L : 0.0;
+  double x0 = discrete ? 0.5 * L : 0.0;
+  if (sampled) {
+    check_sampled(*sampled, xg, opt.lateral.has_value());
+    load_x = sampled->load_x_m, x0 = sampled->grid_load_x_m;
+  }
   std::vector<double> x_resp(xg.size());
   for (std::size_t n = 0; n < xg.size(); ++n) x_resp[n] = x0 + xg[n];
 
@@ -111,7 +153,7 @@ InteractionSetup make_setup(const WheelModel& wheel, double kH, const RailModel&
   const double inv_np = 1.0 / np;
   const double inv_nl = 1.0 / static_cast<double>(load_x.size());
   return {wheel, rail, aC, discrete, std::move(xg), std::move(load_x), x0, std::move(x_resp),
-          sleeper_support(rail), std::get_if<SlabTrack>(&rail), opt.lateral ? &*opt.lateral : nullptr,
+          sleeper_support(rail), std::get_if<SlabTrack>(&rail), opt.lateral ? &*opt.lateral : nullptr, sampled,
           np, inv_np, inv_nl};
 }
 
@@ -169,6 +211,28 @@ void sample_discrete(const InteractionSetup& c, int i, double w, cplx aW, BandSa
   }
 }
 
+// Frequency i of a sampled rail (waveguide): contact response averaged over its load positions, the
+// radiating vertical velocity (the section's mean) and the EN 15461 grid transfers.
+void sample_sampled(const InteractionSetup& c, int i, double w, cplx aW, BandSamples& b) {
+  const RailSample& s = c.sampled->at(b.f[i]);
+  for (std::size_t k = 0; k < s.contact.size(); ++k) {
+    if (c.lateral) {
+      const auto r = coupled_contact_response(aW, c.wheel.unsprung_mass_kg, s.contact[k], s.radiating[k], c.aC,
+                                              c.lateral->contact_stiffness_N_per_m, w);
+      add_coupled(r, c.inv_nl, i, b);
+      continue;
+    }
+    const ContactResponse r = contact_response(aW, s.contact[k][0][0], c.aC, w);
+    b.F2[i] += std::norm(r.force_per_roughness) * c.inv_nl;
+    b.W2[i] += std::norm(r.wheel_velocity) * c.inv_nl;
+    b.R2[i] += std::norm(kI * w * s.radiating[k][0] * r.force_per_roughness) * c.inv_nl;
+  }
+  for (std::size_t n = 0; n < c.xg.size(); ++n) {
+    b.A2[n] += w * w * std::norm(s.transfer_vertical[n]) * c.inv_np;
+    if (c.lateral) b.A2y[n] += w * w * std::norm(s.transfer_lateral[n]) * c.inv_np;
+  }
+}
+
 // Frequency i of a continuous (or slab) rail: contact response and the waves' decay rates.
 void sample_continuous(const InteractionSetup& c, int i, double w, cplx aW, BandSamples& b) {
   const WaveSum ws = continuous_waves(c.rail, w);
@@ -205,10 +269,12 @@ BandSamples sample_band(const InteractionSetup& c, const signal::Band& band) {
   b.bey.assign(np, kNaN);
   b.A2y.assign(c.xg.size(), 0.0);
   for (int i = 0; i < np; ++i) {
-    b.f[i] = band.lower + (i + 0.5) * (band.upper - band.lower) * c.inv_np;
+    b.f[i] = band_sample_frequency(band, i, np);
     const double w = 2.0 * std::numbers::pi * b.f[i];
     const cplx aW = wheel_receptance(c.wheel, w);
-    if (c.discrete) {
+    if (c.sampled) {
+      sample_sampled(c, i, w, aW, b);
+    } else if (c.discrete) {
       sample_discrete(c, i, w, aW, b);
     } else {
       sample_continuous(c, i, w, aW, b);
@@ -263,7 +329,8 @@ void append_lateral_band(InteractionSpectra& s, const signal::Band& band, const 
 // Decay rates of one band, the beta of the chosen decay source, and the band's results into s.
 void append_band(InteractionSpectra& s, const signal::Band& band, BandSamples b, const InteractionSetup& c) {
   const double dr_en = en15461_decay_rate_dB_per_m(b.A2, c.xg);
-  const double dr_w = band_decay_rate(b.bw, b.R2, c.discrete), dr_e = band_decay_rate(b.be, b.R2, c.discrete);
+  const bool no_waves = c.discrete || c.sampled;
+  const double dr_w = band_decay_rate(b.bw, b.R2, no_waves), dr_e = band_decay_rate(b.be, b.R2, no_waves);
   std::vector<double> beta(c.np);
   double dr_used = 0.0;
   switch (s.decay_used) {
@@ -310,7 +377,7 @@ InteractionSpectra interaction_spectra(const WheelModel& wheel, double kH, const
   s.en15461_floor_dB_per_m = en15461_floor_dB_per_m(c.xg);
   s.has_lateral = c.lateral != nullptr;
   s.decay_used = opt.decay == DecaySource::automatic
-                     ? (c.discrete ? DecaySource::en15461 : DecaySource::propagating_wave)
+                     ? (c.discrete || c.sampled ? DecaySource::en15461 : DecaySource::propagating_wave)
                      : opt.decay;
 
   for (const signal::Band& band : bands.bands) append_band(s, band, sample_band(c, band), c);

@@ -69,6 +69,11 @@ struct InteractionSpectra {
   std::vector<double> decay_rate_lateral_dB_per_m;    // per band, the one used for the lateral field
 };
 
+// The frequencies interaction_spectra samples: in each band the centres of points_per_band equal
+// parts, band.lower + (i + 1/2)(band.upper - band.lower)/points_per_band (what a SampledTrack must hold).
+double band_sample_frequency(const signal::Band& band, int i, int points_per_band);
+std::vector<double> interaction_sample_frequencies(const signal::BandSet& bands, int points_per_band);
+
 // alpha_C from contact_receptance(k_H). Throws InputError for bad inputs, NumericalError where a
 // lossless model is singular.
 InteractionSpectra interaction_spectra(const WheelModel& wheel, double contact_stiffness_N_per_m,

@@ -11,6 +11,7 @@
 #include "railnoise/roughness/bands.hpp"
 #include "railnoise/roughness/contact_filter.hpp"
 #include "railnoise/roughness/spectrum.hpp"
+#include "railnoise/pipeline/waveguide_rail.hpp"
 #include "railnoise/track/rail_section.hpp"
 
 namespace railnoise::pipeline {
@@ -84,6 +85,13 @@ CaseSpectra case_spectra(const Model& pr) {
   const double kH = linearised_contact_stiffness(hertz, P0);
   InteractionOptions opt;
   opt.lateral = lateral_coupling(pr, kH);
+  if (c.run.rail_model == "waveguide") {
+    // The SAFE rail at the frequencies interaction_spectra samples (docs/frequency.md §8).
+    const WaveguideRail wr = waveguide_rail(c, cs.bands, opt.points_per_band, opt.lateral.has_value());
+    cs.rail_note = wr.note, cs.rail_wall_time_s = wr.wall_time_s;
+    cs.spectra = interaction_spectra(wheel, kH, wr.track, cs.bands, opt);
+    return cs;
+  }
   cs.spectra = interaction_spectra(wheel, kH, rail_model(pr), cs.bands, opt);
   return cs;
 }

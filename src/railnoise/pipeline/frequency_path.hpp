@@ -13,6 +13,10 @@ namespace railnoise::pipeline {
 struct CaseSpectra {
   frequency::InteractionSpectra spectra;   // speed independent (reuse over a speed study)
   signal::BandSet bands;
+  // run.rail_model = "waveguide": the waveguide rail's validity note and the wall time of its
+  // receptances (computed here, once per case); empty / 0 for the beam.
+  std::string rail_note;
+  double rail_wall_time_s = 0;
 };
 
 // Receptances of the case (bands: third octaves from 50 Hz to run.max_frequency).

@@ -46,6 +46,8 @@ Solution solve(const Model& m, const Progress& progress, std::optional<CaseSpect
     if (!cache) cache = case_spectra(m);
     s.frequency = case_vibration(m, *cache);
     s.frequency_rail_model = cache->spectra.rail_model;
+    s.frequency_rail_note = cache->rail_note;
+    s.frequency_rail_wall_time_s = cache->rail_wall_time_s;
   } else {
     s.time = dynamics::simulate(m.interaction, m.settings, progress);
   }

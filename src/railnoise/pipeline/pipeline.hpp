@@ -48,6 +48,8 @@ struct Solution {
   std::optional<dynamics::InteractionResult> time;               // run.domain = "time"
   std::optional<frequency::FrequencyDomainVibration> frequency;  // run.domain = "frequency"
   std::string frequency_rail_model;                              // frequency: the rail model used
+  std::string frequency_rail_note;                               // frequency, waveguide rail: its validity note
+  double frequency_rail_wall_time_s = 0;                         // frequency, waveguide rail: its receptances' time
   double wall_time_s = 0;
   std::uint64_t model_id = 0;                                    // Model::id of the model solved
 };

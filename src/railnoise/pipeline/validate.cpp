@@ -336,7 +336,44 @@ static std::vector<std::string> unused_lateral_warnings(const Case& c) {
                       fmt::join(given, ", "))};
 }
 
+// The rail model's keys the other one does not use: with the beam, every [waveguide] key (they are
+// railnoise waveguide's); with the waveguide, the beam's section properties and the waveguide keys
+// the rolling path takes from elsewhere.
+static std::vector<std::string> unused_rail_model_warnings(const Case& c) {
+  std::vector<std::string> given;
+  if (c.run.rail_model != "waveguide") {
+    for (const auto& [key, where] : c.sources)
+      if (key.rfind("waveguide.", 0) == 0) given.push_back(key);
+    if (given.empty()) return {};
+    return {fmt::format("the [waveguide] settings are used by railnoise waveguide and by run.rail_model = \"waveguide\" "
+                        "only; this run's rail is the beam, so these are not used: {}", fmt::join(given, ", "))};
+  }
+  for (const char* key :
+       {"waveguide.f_min", "waveguide.frequencies_per_band", "waveguide.receptance_point", "waveguide.load_position",
+        "track.rail.area", "track.rail.second_moment", "track.rail.shear_coefficient",
+        "track.rail.lateral_second_moment", "track.rail.lateral_shear_coefficient", "track.rail.torsion_constant",
+        "track.rail.warping_constant", "track.rail.polar_moment", "track.rail.shear_centre_height",
+        "track.rail.centroid_height", "track.rail.contact_height", "track.support.lateral_pad_stiffness",
+        "track.support.lateral_pad_damping", "track.support.rotational_pad_stiffness",
+        "track.support.rotational_pad_damping", "track.support.sleeper_lateral", "track.support.lateral_ballast_stiffness",
+        "track.support.lateral_ballast_damping"})
+    if (!c.locate(key).text.empty()) given.push_back(key);
+  if (given.empty()) return {};
+  return {fmt::format("run.rail_model = \"waveguide\" takes the rail from the section polygon and the SAFE model (bands "
+                      "of the rolling path, its own contact patch, load positions averaged over a bay, lateral supports "
+                      "as waveguide.lateral_stiffness_ratio times the vertical): these settings are not used: {}",
+                      fmt::join(given, ", "))};
+}
+
+static std::vector<std::string> unused_input_warnings_of_domain(const Case& c);
+
 std::vector<std::string> unused_input_warnings(const Case& c) {
+  std::vector<std::string> w = unused_input_warnings_of_domain(c);
+  for (auto& x : unused_rail_model_warnings(c)) w.push_back(std::move(x));
+  return w;
+}
+
+static std::vector<std::string> unused_input_warnings_of_domain(const Case& c) {
   auto given = [&](const char* key) { return !c.locate(key).text.empty(); };
   std::vector<std::string> unused;
   if (c.run.domain == "frequency") {
@@ -377,8 +414,24 @@ void check_threads(const Case& c, std::vector<Diagnostic>& p) {
     p.push_back(at_key(c, "run.threads", "must be a whole number of threads (1 or more) or \"auto\""));
 }
 
+// run.rail_model = "waveguide": the frequency-domain path on ballasted track, on a supported rail.
+void check_rail_model(const Case& c, std::vector<Diagnostic>& p) {
+  if (c.run.rail_model != "waveguide") return;
+  if (c.run.domain != "frequency")
+    p.push_back(at_key(c, "run.rail_model", "the waveguide rail is a model of the frequency-domain rolling path: it needs "
+                                            "run.domain = \"frequency\" (the time-domain engine's rail is its FE beam)"));
+  else if (c.track.type == "slab")
+    p.push_back(at_key(c, "run.rail_model", "the waveguide rail is supported by the ballasted track's pads, sleepers and "
+                                            "ballast (waveguide.support continuous or discrete), not yet by a slab: use "
+                                            "run.rail_model = \"beam\" for slab track"));
+  else if (c.waveguide.support == "free")
+    p.push_back(at_key(c, "waveguide.support", "the rolling path needs a supported rail: \"continuous\" or \"discrete\" "
+                                               "(\"free\" is for railnoise waveguide's dispersion of the free rail)"));
+}
+
 std::vector<Diagnostic> validate_case(const Case& c) {
   std::vector<Diagnostic> p;
+  check_rail_model(c, p);
   check_threads(c, p);
   check_joint(c, p);
   check_vehicle(c, p);

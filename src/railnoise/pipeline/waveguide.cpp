@@ -18,35 +18,6 @@
 namespace railnoise::pipeline {
 namespace {
 
-waveguide::Polygon case_polygon(const config::Case& c) {
-  const auto& sy = c.sound.rail_section_y_m;
-  const auto& sz = c.sound.rail_section_z_m;
-  if (!sy.empty()) {
-    if (sz.size() != sy.size())
-      throw_input_error("sound.rail_section_z", fmt::format("{} values", sz.size()),
-                        fmt::format("needs as many values as sound.rail_section_y ({})", sy.size()));
-    waveguide::Polygon p;
-    for (std::size_t i = 0; i < sy.size(); ++i) p.push_back({sy[i], sz[i]});
-    return acoustics::bem2d::validate_polygon(p, "sound.rail_section_y");
-  }
-  if (c.track.rail.section == "custom")
-    throw_input_error("track.rail.section", "custom",
-                      "railnoise waveguide needs the section's shape: give sound.rail_section_y and sound.rail_section_z");
-  return acoustics::bem2d::rail_section(c.track.rail.section, "track.rail.section");
-}
-
-waveguide::SupportModel support_model(const config::Case& c) {
-  const auto& w = c.waveguide;
-  waveguide::SupportModel s;
-  s.type = w.support;
-  s.support = track::analytic_support(c.track.support);
-  s.sleeper_spacing_m = c.track.sleeper_spacing_m;
-  s.lateral_stiffness_ratio = w.lateral_stiffness_ratio;
-  s.pad_length_m = w.pad_length_m;
-  s.load_offset_m = w.load_position == "mid_span" ? 0.5 * s.sleeper_spacing_m : 0.0;
-  return s;
-}
-
 std::vector<WaveguideBandDecay> band_decay(const WaveguideRun& r, const signal::BandSet& bands, int per_band) {
   std::vector<WaveguideBandDecay> out;
   std::size_t k = 0;
@@ -86,6 +57,50 @@ std::string validity_note(const WaveguideRun& r) {
 
 }  // namespace
 
+waveguide::Polygon waveguide_case_polygon(const config::Case& c) {
+  const auto& sy = c.sound.rail_section_y_m;
+  const auto& sz = c.sound.rail_section_z_m;
+  if (!sy.empty()) {
+    if (sz.size() != sy.size())
+      throw_input_error("sound.rail_section_z", fmt::format("{} values", sz.size()),
+                        fmt::format("needs as many values as sound.rail_section_y ({})", sy.size()));
+    waveguide::Polygon p;
+    for (std::size_t i = 0; i < sy.size(); ++i) p.push_back({sy[i], sz[i]});
+    return acoustics::bem2d::validate_polygon(p, "sound.rail_section_y");
+  }
+  if (c.track.rail.section == "custom")
+    throw_input_error("track.rail.section", "custom",
+                      "railnoise waveguide needs the section's shape: give sound.rail_section_y and sound.rail_section_z");
+  return acoustics::bem2d::rail_section(c.track.rail.section, "track.rail.section");
+}
+
+waveguide::SupportModel waveguide_support_model(const config::Case& c) {
+  const auto& w = c.waveguide;
+  waveguide::SupportModel s;
+  s.type = w.support;
+  s.support = track::analytic_support(c.track.support);
+  s.sleeper_spacing_m = c.track.sleeper_spacing_m;
+  s.lateral_stiffness_ratio = w.lateral_stiffness_ratio;
+  s.pad_length_m = w.pad_length_m;
+  s.load_offset_m = w.load_position == "mid_span" ? 0.5 * s.sleeper_spacing_m : 0.0;
+  return s;
+}
+
+
+WaveguideModel waveguide_section_model(const config::Case& input) {
+  const auto& w = input.waveguide;
+  const track::RailSection rail = track::resolve_rail_section(input.track.rail);
+  WaveguideModel m;
+  m.material = {rail.youngs_modulus_Pa, rail.poisson_ratio, rail.density_kg_per_m3, rail.loss_factor};
+  const double cs = std::sqrt(m.material.shear_modulus_Pa() / m.material.density_kg_per_m3);
+  const waveguide::MeshSizing sizing{w.f_max_Hz, w.elements_per_wavelength, w.elements_through_thickness, w.max_element_size_m, cs};
+  m.mesh = waveguide::mesh_section(waveguide_case_polygon(input), sizing, "sound.rail_section_y");
+  m.full = waveguide::assemble_safe(m.mesh, m.material);
+  // Slowest wave at f_max: the shear wave (bending is faster at these frequencies); margin 1.5.
+  m.reduction = {w.f_max_Hz, 1.5 * 2 * std::numbers::pi * w.f_max_Hz / cs, w.mode_frequency_factor, 40};
+  return m;
+}
+
 std::vector<double> waveguide_band_frequencies(double fc, int per_band) {
   std::vector<double> f;
   for (int j = 0; j < per_band; ++j) f.push_back(fc * std::pow(2.0, (-0.5 + (j + 0.5) / per_band) / 3.0));
@@ -100,23 +115,19 @@ static WaveguideRun run_waveguide_located(const config::Case& input) {
   const auto& w = input.waveguide;
   if (!(w.f_min_Hz < w.f_max_Hz))
     throw_input_error("waveguide.f_min", fmt::format("{:g} Hz", w.f_min_Hz), fmt::format("must be below waveguide.f_max ({:g} Hz)", w.f_max_Hz));
-  const track::RailSection rail = track::resolve_rail_section(input.track.rail);
-  waveguide::Material mat{rail.youngs_modulus_Pa, rail.poisson_ratio, rail.density_kg_per_m3, rail.loss_factor};
-  waveguide::MeshSizing sizing{w.f_max_Hz, w.elements_per_wavelength, w.elements_through_thickness, w.max_element_size_m,
-                               std::sqrt(mat.shear_modulus_Pa() / mat.density_kg_per_m3)};
-  r.mesh = waveguide::mesh_section(case_polygon(input), sizing, "sound.rail_section_y");
+  const WaveguideModel wm = waveguide_section_model(input);
+  r.mesh = wm.mesh;
   r.warnings = r.mesh.warnings;
   for (auto& wmsg : unused_key_warnings(input)) r.warnings.push_back(wmsg);
-  const waveguide::SafeMatrices full = waveguide::assemble_safe(r.mesh, mat);
+  const waveguide::SafeMatrices& full = wm.full;
   const waveguide::SectionPatches p = waveguide::section_patches(r.mesh, w.load_width_m);
-  // Slowest wave at f_max: the shear wave (bending is faster at these frequencies); margin 1.5.
-  const waveguide::ReductionOptions ro{w.f_max_Hz, 1.5 * 2 * std::numbers::pi * w.f_max_Hz / sizing.shear_speed_m_per_s,
-                                       w.mode_frequency_factor, 40};
   const waveguide::SafeMatrices model = waveguide::reduce_safe(
-      full, ro, {p.head_vertical, p.head_lateral, p.foot_vertical, p.foot_rocking, p.foot_lateral, p.section_vertical, p.section_lateral});
+      full, wm.reduction,
+      {p.head_vertical, p.head_lateral, p.foot_vertical, p.foot_rocking, p.foot_lateral, p.section_vertical, p.section_lateral});
   r.full_dofs = full.dofs(), r.reduced_dofs = model.dofs();
   const auto patch = w.receptance_point == "head" ? waveguide::ResponsePatch::head : waveguide::ResponsePatch::section_mean;
-  const waveguide::WaveguideTrack t(r.mesh, full, model, mat.loss_factor, support_model(input), w.load_width_m, patch);
+  const waveguide::WaveguideTrack t(r.mesh, full, model, wm.material.loss_factor, waveguide_support_model(input), w.load_width_m,
+                                    patch);
   r.head_point = t.patches().head_point, r.side_point = t.patches().side_point;
   for (double bays : frequency::en15461_standard_grid_bays()) r.x_m.push_back(bays * input.track.sleeper_spacing_m);
   const signal::BandSet bands = signal::make_band_set(signal::BandKind::third_octave, w.f_min_Hz, w.f_max_Hz);

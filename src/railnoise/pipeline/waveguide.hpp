@@ -40,6 +40,19 @@ struct WaveguideRun {
 };
 
 WaveguideRun run_waveguide(const config::Case& c);
+
+// The pieces both the command and the rolling path's waveguide rail (waveguide_rail.hpp) build from
+// the case: the section polygon (sound.rail_section_y/z, else the built-in track.rail.section), the
+// support, and the mesh, material, full matrices and reduction options.
+waveguide::Polygon waveguide_case_polygon(const config::Case& c);
+waveguide::SupportModel waveguide_support_model(const config::Case& c);
+struct WaveguideModel {
+  waveguide::SectionMesh mesh;
+  waveguide::Material material;
+  waveguide::SafeMatrices full;
+  waveguide::ReductionOptions reduction;
+};
+WaveguideModel waveguide_section_model(const config::Case& c);
 std::string waveguide_directory(const config::Case& c, const std::string& out_option = "");
 // dispersion.csv, waveguide_receptance.csv, waveguide_decay_rate.csv, waveguide.json (mesh, validity),
 // case.resolved.toml. Returns the file names.

@@ -91,7 +91,8 @@ std::vector<double> levels_dB(const std::vector<double>& ms, double ref) {
   return out;
 }
 
-json frequency_summary(const Model& m, const frequency::FrequencyDomainVibration& f, const acoustics::SoundResult& s) {
+json frequency_summary(const Model& m, const Solution& sol, const acoustics::SoundResult& s) {
+  const frequency::FrequencyDomainVibration& f = *sol.frequency;
   std::vector<std::string> labels;
   for (const auto& b : f.bands.bands) labels.push_back(b.label);
   json j;
@@ -104,6 +105,10 @@ json frequency_summary(const Model& m, const frequency::FrequencyDomainVibration
                     {"roughness_dB_re_1um", levels_dB(f.roughness_ms, 1e-6)},
                     {"decay_rate_dB_per_m", f.decay_rate_dB_per_m},
                     {"decay_rate_en15461_dB_per_m", f.decay_rate_en15461_dB_per_m}};
+  if (m.resolved.run.rail_model == "waveguide")
+    j["frequency"]["rail_model"] = {{"name", sol.frequency_rail_model},
+                                    {"note", sol.frequency_rail_note},
+                                    {"receptances_wall_time_s", sol.frequency_rail_wall_time_s}};
   j["sound"] = output::sound_json(s);
   j["warnings"] = m.warnings;
   return j;
@@ -116,7 +121,7 @@ json summary_of(const Model& m, const Solution& s, const acoustics::SoundResult*
                 const output::BandTable* spectra) {
   if (!s.time) {
     RAILNOISE_ASSERT(s.frequency && sound, "a frequency-domain run has a field and sound");
-    return frequency_summary(m, *s.frequency, *sound);
+    return frequency_summary(m, s, *sound);
   }
   json summary = time_summary(m, *s.time,
                               spectra ? *spectra : output::run_band_table(*s.time, m.resolved.run.max_frequency_Hz));

@@ -178,4 +178,104 @@ SectionPatches section_patches(const SectionMesh& m, double load_width_m) {
   return p;
 }
 
+namespace {
+
+// The head region's area integrals of the shape functions: int N_i, int N_i (y - y_c), int N_i (z - z_c)
+// over the triangles whose centroid lies in the top fifth of the height (straight sides: the map is
+// affine), with the region's area, centroid and polar moment about the centroid.
+struct HeadIntegrals {
+  std::vector<std::array<double, 3>> n;  // per node: int N, int N dy, int N dz
+  double area = 0, polar = 0;
+  Point centroid;
+};
+
+// Dunavant's 6-point rule (degree 4; barycentric L1, L2, weight): exact for N_i times a linear function.
+constexpr std::array<std::array<double, 3>, 6> kTri6 = {{
+    {0.108103018168070, 0.445948490915965, 0.223381589678011}, {0.445948490915965, 0.108103018168070, 0.223381589678011},
+    {0.445948490915965, 0.445948490915965, 0.223381589678011}, {0.816847572980459, 0.091576213509771, 0.109951743655322},
+    {0.091576213509771, 0.816847572980459, 0.109951743655322}, {0.091576213509771, 0.091576213509771, 0.109951743655322},
+}};
+
+std::vector<std::array<int, 6>> head_triangles(const SectionMesh& m) {
+  double zmin = 1e300, zmax = -1e300;
+  for (const Point& p : m.nodes) zmin = std::min(zmin, p.z), zmax = std::max(zmax, p.z);
+  const double z_head = zmax - 0.2 * (zmax - zmin);
+  std::vector<std::array<int, 6>> out;
+  for (const auto& t : m.triangles)
+    if ((m.nodes[t[0]].z + m.nodes[t[1]].z + m.nodes[t[2]].z) / 3 >= z_head) out.push_back(t);
+  return out;
+}
+
+HeadIntegrals head_integrals(const SectionMesh& m) {
+  HeadIntegrals h;
+  h.n.assign(m.nodes.size(), {0.0, 0.0, 0.0});
+  const auto tris = head_triangles(m);
+  double sy = 0, sz = 0, srr = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& t : tris) {
+      const Point a = m.nodes[t[0]], b = m.nodes[t[1]], c = m.nodes[t[2]];
+      const double ae = 0.5 * ((b.y - a.y) * (c.z - a.z) - (c.y - a.y) * (b.z - a.z));
+      for (const auto& g : kTri6) {
+        const double L1 = g[0], L2 = g[1], L0 = 1 - L1 - L2, w = ae * g[2];
+        const double y = L0 * a.y + L1 * b.y + L2 * c.y, z = L0 * a.z + L1 * b.z + L2 * c.z;
+        if (pass == 0) {
+          h.area += w, sy += w * y, sz += w * z, srr += w * (y * y + z * z);
+          continue;
+        }
+        const std::array<double, 6> N = {L0 * (2 * L0 - 1), L1 * (2 * L1 - 1), L2 * (2 * L2 - 1),
+                                         4 * L0 * L1, 4 * L1 * L2, 4 * L2 * L0};
+        for (int i = 0; i < 6; ++i) {
+          auto& v = h.n[static_cast<std::size_t>(t[i])];
+          v[0] += w * N[i], v[1] += w * N[i] * (y - h.centroid.y), v[2] += w * N[i] * (z - h.centroid.z);
+        }
+      }
+    }
+    if (pass == 0) {
+      if (!(h.area > 0)) throw_input_error("waveguide.section", "no head", "the section has no area in the top fifth of its height");
+      h.centroid = {sy / h.area, sz / h.area};
+      h.polar = srr - h.area * (h.centroid.y * h.centroid.y + h.centroid.z * h.centroid.z);
+    }
+  }
+  return h;
+}
+
+}  // namespace
+
+ContactPatches contact_patches(const SectionMesh& m, double load_width_m, double offset_m) {
+  if (!(load_width_m > 0) || !std::isfinite(load_width_m))
+    throw_input_error("waveguide.load_width", fmt::format("{:g} m", load_width_m), "must be a finite length > 0");
+  const int n = static_cast<int>(m.nodes.size());
+  const Sides s = find_sides(m, boundary_edges(m));
+  double y_lo = 1e300, y_hi = -1e300;
+  for (const Edge& e : s.top) y_lo = std::min({y_lo, m.nodes[e.a].y, m.nodes[e.b].y}), y_hi = std::max({y_hi, m.nodes[e.a].y, m.nodes[e.b].y});
+  const double yc = s.head_y + offset_m;
+  if (!std::isfinite(offset_m) || yc - 0.5 * load_width_m < y_lo - 1e-9 || yc + 0.5 * load_width_m > y_hi + 1e-9)
+    throw_input_error("contact.lateral_offset", fmt::format("{:g} m", offset_m),
+                      fmt::format("the contact patch ({:g} m wide) must lie on the flat head top, y = {:.4g} .. {:.4g} m "
+                                  "(the head centre at {:.4g} m)", load_width_m, y_lo, y_hi, s.head_y));
+  auto uy = [n](int node) { return dof_uy(n, node); };
+  auto uz = [n](int node) { return dof_uz(n, node); };
+  const std::vector<Edge> top = patch(m, s.top, yc, 0.5 * load_width_m, true);
+  ContactPatches c;
+  c.load_vertical = uniform(m, top, uz);
+  c.load_lateral = uniform(m, top, uy);
+  c.patch_vertical = c.load_vertical;
+  c.contact_point = {yc, m.nodes[s.top.front().a].z};
+  const HeadIntegrals h = head_integrals(m);
+  c.head_centroid = h.centroid, c.head_area_m2 = h.area;
+  // Rigid fit u_y = V - theta (z - z_c), u_z = W + theta (y - y_c): V, W the means, theta =
+  // int ((y - y_c) u_z - (z - z_c) u_y) / int r^2; evaluated at the contact point.
+  const double dy = c.contact_point.y - h.centroid.y, dz = c.contact_point.z - h.centroid.z;
+  c.head_vertical = Eigen::VectorXd::Zero(3 * n), c.head_lateral = Eigen::VectorXd::Zero(3 * n);
+  for (int i = 0; i < n; ++i) {
+    const auto& v = h.n[static_cast<std::size_t>(i)];
+    c.head_vertical(uz(i)) += v[0] / h.area + dy * v[1] / h.polar;
+    c.head_vertical(uy(i)) += -dy * v[2] / h.polar;
+    c.head_lateral(uy(i)) += v[0] / h.area + dz * v[2] / h.polar;
+    c.head_lateral(uz(i)) += -dz * v[1] / h.polar;
+  }
+  c.section_vertical = section_patches(m, load_width_m).section_vertical;
+  return c;
+}
+
 }  // namespace railnoise::waveguide

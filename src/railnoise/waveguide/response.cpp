@@ -80,9 +80,9 @@ std::vector<WaveResult> WaveguideTrack::labelled(const WaveBasis& w) const {
 std::vector<WaveResult> WaveguideTrack::waves(double f_Hz) const { return labelled(solve(kTwoPi * f_Hz)); }
 
 FrequencyResponse WaveguideTrack::response(double f_Hz, const std::vector<double>& x_m, std::vector<WaveResult>* waves_out) const {
+  if (support_.type == "discrete") return discrete_response(f_Hz, x_m, waves_out);
   const WaveBasis w = solve(kTwoPi * f_Hz);
   if (waves_out) *waves_out = labelled(w);
-  if (support_.type == "discrete") return discrete_response(w, f_Hz, x_m);
   FrequencyResponse r;
   r.f_Hz = f_Hz;
   const Eigen::VectorXcd pv = w.project(hv_), pl = w.project(hl_);

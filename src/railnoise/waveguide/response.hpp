@@ -5,6 +5,7 @@
 // superposition, the waves themselves with labels.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,25 @@ struct SectionPatches {
   Point head_point, side_point;      // patch centres
 };
 SectionPatches section_patches(const SectionMesh& mesh, double load_width_m);
+
+// The wheel/rail contact on the head top, for the frequency-domain rolling path (docs/waveguide.md
+// §5.6). Loads: uniform tractions of 1 N over the head-top patch (load_width wide) centred at the
+// contact point, vertical (u_z) and tangential-lateral (u_y). Responses: the head's rigid-body motion
+// (least-squares translation and rotation over the head region, the top fifth of the section's height)
+// evaluated at the contact point -- the motion of the rail's "distant points" in Hertz's sense, so
+// the local (Boussinesq) compliance under the patch, which the Hertz spring already holds, is not
+// counted again -- and the section's mean vertical displacement (what radiates; a beam's u).
+struct ContactPatches {
+  Eigen::VectorXd load_vertical, load_lateral;    // tractions on u_z / u_y
+  Eigen::VectorXd patch_vertical;                 // the load's own patch-mean u_z (the local compliance's reference)
+  Eigen::VectorXd head_vertical, head_lateral;    // head rigid-body motion at the contact point (u_z, u_y)
+  Eigen::VectorXd section_vertical;               // mean u_z over the section
+  Point contact_point, head_centroid;
+  double head_area_m2 = 0.0;
+};
+// offset_m: the contact's lateral position from the head top's centre (+y). Throws InputError
+// (contact.lateral_offset) when the patch leaves the head top.
+ContactPatches contact_patches(const SectionMesh& mesh, double load_width_m, double offset_m);
 
 struct SupportModel {
   std::string type = "continuous";      // continuous | discrete | free
@@ -63,6 +83,31 @@ struct FrequencyResponse {
 // whole section (a load proportional to the area, the mean displacement: what a beam model means).
 enum class ResponsePatch { head, section_mean };
 
+// One frequency's solution of the supported rail (the waves; for discrete supports also the factorised
+// Heckl system): receptances between any load and response patterns (vectors in the model's
+// coordinates, WaveguideTrack::to_model) at any positions.
+class RailSolution {
+ public:
+  // response . U(x_r) per unit load of pattern `force` at x_force (positions along the rail, m, from
+  // support 0 for discrete supports), for each x_r in x_m (within the range the solution was made for).
+  std::vector<cplx> transfer(const Eigen::VectorXd& force, double x_force_m, const Eigen::VectorXd& response,
+                             const std::vector<double>& x_m) const;
+  // Several responses to the same load ([response][x]): the Heckl system is solved once.
+  std::vector<std::vector<cplx>> transfer(const Eigen::VectorXd& force, double x_force_m,
+                                          const std::vector<Eigen::VectorXd>& responses, const std::vector<double>& x_m) const;
+  const WaveBasis& waves() const { return waves_; }
+
+ private:
+  friend class WaveguideTrack;
+  WaveBasis waves_;
+  double load_length_ = 0, pad_length_ = 0, spacing_ = 0;
+  bool discrete_ = false;
+  int n_lo_ = 0, ns_ = 0;  // supports n_lo .. n_lo + ns - 1 at x = n L
+  std::array<Eigen::VectorXcd, 3> P_;  // the foot coordinates projected on the waves
+  std::array<cplx, 3> Kc_{};           // support stiffness of each coordinate
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
+};
+
 class WaveguideTrack {
  public:
   // `model` may be reduced (reduce_safe); `mesh` is the full model's mesh.
@@ -73,12 +118,17 @@ class WaveguideTrack {
   // The free or continuously supported rail's waves at f (labels from the section motion).
   std::vector<WaveResult> waves(double f_Hz) const;
   const SectionPatches& patches() const { return patches_; }
+  // The solution at f for loads and responses within [x_lo, x_hi] (discrete supports: positions from
+  // support 0; the supports cover that range and supports_each_side more on either side).
+  RailSolution solution(double f_Hz, double x_lo_m, double x_hi_m) const;
+  // A nodal weight vector in the model's coordinates.
+  Eigen::VectorXd to_model(const Eigen::VectorXd& nodal) const { return model_.restrict_vector(nodal); }
 
  private:
   Eigen::SparseMatrix<cplx> continuous_layer(double omega) const;
   WaveBasis solve(double omega) const;
   std::vector<WaveResult> labelled(const WaveBasis& w) const;
-  FrequencyResponse discrete_response(const WaveBasis& w, double f_Hz, const std::vector<double>& x_m) const;
+  FrequencyResponse discrete_response(double f_Hz, const std::vector<double>& x_m, std::vector<WaveResult>* waves_out) const;
   ResponsePatch response_;
   const SectionMesh& mesh_;
   const SafeMatrices& model_;

@@ -213,6 +213,7 @@ cplx WaveBasis::transfer(const Eigen::VectorXcd& q, const Eigen::VectorXcd& p, d
   const double ax = std::abs(x_m);
   cplx sum = 0;
   for (std::size_t j = 0; j < kappa.size(); ++j) {
+    if (kappa[j].imag() * ax < -40.0) continue;  // decayed by more than e^{-40}
     const cplx decay = std::exp(cplx(0, -1) * kappa[j] * ax);
     if (std::abs(decay) < 1e-300) continue;
     sum += residue[j] * q(static_cast<Eigen::Index>(j)) * p(static_cast<Eigen::Index>(j)) * decay;
@@ -244,7 +245,12 @@ cplx patch_overlap(cplx kappa, double x_m, double l) {
 
 cplx WaveBasis::transfer_patch(const Eigen::VectorXcd& q, const Eigen::VectorXcd& p, double x_m, double l) const {
   cplx sum = 0;
+  // A wave decayed by e^{-40} (4e-18) over the gap between the patches adds nothing: skipped before
+  // its exponentials are formed (most of the basis's waves are strongly evanescent; this is what makes
+  // the discrete supports' Green's-function sums cheap).
+  const double gap = std::abs(x_m) - l;
   for (std::size_t j = 0; j < kappa.size(); ++j) {
+    if (gap > 0 && kappa[j].imag() * gap < -40.0) continue;
     const cplx f = patch_overlap(kappa[j], x_m, l);
     if (std::abs(f) < 1e-300) continue;
     sum += residue[j] * q(static_cast<Eigen::Index>(j)) * p(static_cast<Eigen::Index>(j)) * f;
