@@ -109,6 +109,13 @@ cplx patch_overlap(cplx kappa, double x_m, double length_m);
 WaveBasis waves_at_frequency(const SafeMatrices& m, double loss_factor, double omega,
                              const Eigen::SparseMatrix<cplx>* extra_stiffness = nullptr);
 
+// Independent check (docs/waveguide.md §7.1): the `count` lowest frequencies (Hz) of a 3D solid FE model
+// of a segment of length L (the section mesh extruded into `layers` 18-node wedges) with the
+// Bloch-periodic ends u(L) = e^{-i kappa L} u(0). Converges to frequencies_at_wavenumber_Hz of the
+// same section mesh as L / layers -> 0; branches of kappa + 2 pi m / L appear too (keep L short).
+std::vector<double> periodic_segment_frequencies_Hz(const SectionMesh& mesh, const Material& material, double length_m,
+                                                    int layers, double kappa_rad_per_m, int count);
+
 // Wave-type label from the dominant motion of the section (docs/waveguide.md §4): "vertical bending",
 // "lateral bending", "torsion", "longitudinal", or "higher order (...)". `coordinates`: a shape in
 // m's coordinates; nodal_mass: the diagonal of the nodal mass matrix (assemble_safe's M).
