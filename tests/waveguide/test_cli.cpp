@@ -82,3 +82,29 @@ TEST(WaveguideCli, BadInputsNameTheirKeys) {
 }
 
 }  // namespace
+
+namespace {
+
+// run.rail_model = "waveguide" (docs/frequency.md §8): the frequency-domain path only, ballasted track
+// only, a supported rail; unused keys are named.
+TEST(WaveguideRollingCli, RailModelRulesNameTheirKeys) {
+  const std::string base = "check cases/wheel_flat_150kmh.toml --set run.rail_model=waveguide ";
+  const CliResult time = run_cli(base);
+  EXPECT_NE(time.rc, 0);
+  EXPECT_NE(time.output.find("run.rail_model"), std::string::npos) << time.output;
+  EXPECT_NE(time.output.find("it needs run.domain = \"frequency\""), std::string::npos) << time.output;
+  const CliResult slab = run_cli(base + "--set run.domain=frequency --set track.type=slab");
+  EXPECT_NE(slab.rc, 0);
+  EXPECT_NE(slab.output.find("not yet by a slab"), std::string::npos) << slab.output;
+  const CliResult free = run_cli(base + "--set run.domain=frequency --set waveguide.support=free");
+  EXPECT_NE(free.rc, 0);
+  EXPECT_NE(free.output.find("waveguide.support"), std::string::npos) << free.output;
+  const CliResult unused = run_cli(base + "--set run.domain=frequency --set waveguide.f_min=100 --set track.rail.second_moment=2e-5");
+  EXPECT_NE(unused.output.find("these settings are not used: waveguide.f_min, track.rail.second_moment"), std::string::npos)
+      << unused.output;
+  const CliResult beam = run_cli("check cases/wheel_flat_150kmh.toml --set run.domain=frequency --set waveguide.load_width=0.03");
+  EXPECT_NE(beam.output.find("this run's rail is the beam, so these are not used: waveguide.load_width"), std::string::npos)
+      << beam.output;
+}
+
+}  // namespace
