@@ -367,3 +367,49 @@ TEST(Roughness, InputErrors) {
   ContinuousTrack lossless{uic60(0.0), one_layer(300e6, 0.0), 0.6, RailBeam::euler_bernoulli};
   EXPECT_THROW(interaction_spectra(WheelModel{600.0, {}}, 1e9, lossless, bands), railnoise::InputError);
 }
+
+// A SampledTrack (the waveguide rail's way in, run.rail_model = "waveguide") filled with the discrete
+// Timoshenko beam's own receptances gives that beam's results: the sampled path adds nothing.
+TEST(Models, SampledTrackWithTheBeamsReceptancesReproducesTheBeam) {
+  const auto bands = sig::make_band_set(sig::BandKind::third_octave, 200.0, 1000.0);
+  const WheelModel wheel{600.0, {{360.0, 150.0, 0.002}}};
+  InteractionOptions opt;
+  opt.points_per_band = 2;
+  const DiscreteTrack d{uic60(), two_layer(), 0.6, 30, LoadPosition::span_averaged, 3};
+  SampledTrack st;
+  st.name = "beam_sampled", st.support = d.support, st.sleeper_spacing_m = 0.6, st.discrete = true;
+  st.load_x_m = discrete_load_positions(d), st.grid_load_x_m = 0.3;
+  for (double bays : en15461_standard_grid_bays()) st.grid_m.push_back(bays * 0.6);
+  std::vector<double> xr;
+  for (double x : st.grid_m) xr.push_back(0.3 + x);
+  for (double f : interaction_sample_frequencies(bands, opt.points_per_band)) {
+    const double w = 2 * std::numbers::pi * f;
+    RailSample s;
+    s.f_Hz = f;
+    for (double xF : st.load_x_m) {
+      const cplx a = discrete_point_receptance(d, w, xF);
+      s.contact.push_back(Mat2c{{{a, 0.0}, {0.0, 0.0}}}), s.radiating.push_back({a, 0.0});
+    }
+    s.transfer_vertical = discrete_transfer_receptances(d, w, 0.3, xr);
+    st.samples.push_back(s);
+  }
+  const InteractionSpectra beam = interaction_spectra(wheel, hertz_stiffness_50kN(), d, bands, opt);
+  const InteractionSpectra sampled = interaction_spectra(wheel, hertz_stiffness_50kN(), st, bands, opt);
+  EXPECT_EQ(sampled.rail_model, "beam_sampled");
+  EXPECT_EQ(sampled.decay_used, DecaySource::en15461);
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    EXPECT_NEAR(sum(sampled.force2[b]) / sum(beam.force2[b]), 1.0, 1e-12);
+    EXPECT_NEAR(sum(sampled.rail_v2[b]) / sum(beam.rail_v2[b]), 1.0, 1e-12);
+    EXPECT_NEAR(sum(sampled.sleeper_T2[b]) / sum(beam.sleeper_T2[b]), 1.0, 1e-12);
+    EXPECT_NEAR(sampled.decay_rate_dB_per_m[b], beam.decay_rate_dB_per_m[b], 1e-9);
+  }
+  // The sampled rail holds no single wave: asking for one is refused by name.
+  opt.decay = DecaySource::energy;
+  try {
+    interaction_spectra(wheel, hertz_stiffness_50kN(), st, bands, opt);
+    ADD_FAILURE() << "accepted decay = energy";
+  } catch (const railnoise::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frequency.decay"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("EN 15461 on its transfer receptances"), std::string::npos) << e.what();
+  }
+}
