@@ -205,4 +205,32 @@ std::vector<std::vector<std::complex<double>>> transfer_receptances(
   return out;
 }
 
+std::vector<track::analytic::Mat2> lateral_receptances(const track::FeLateralTrack& T, double xF,
+                                                       const std::vector<double>& xr, double w) {
+  SymmetricBandMatrix re = T.stiffness(), im = SymmetricBandMatrix::combination(0.0, re, 0.0, re);
+  for (const auto& d : T.damped_parts()) {
+    const auto m = d.fit.modulus_factor(w);
+    re.add_scaled(m.real() - d.fit.relaxed_fraction, d.nominal);
+    im.add_scaled(m.imag(), d.nominal);
+  }
+  const ComplexBandSolver solver(re, T.damping(), T.mass(), w, &im);
+  const track::LateralPoint load = T.point(xF);
+  std::vector<track::LateralPoint> rp;
+  for (double x : xr) rp.push_back(T.point(x));
+  std::vector<track::analytic::Mat2> out(xr.size());
+  std::vector<std::complex<double>> b(T.dof_count());
+  for (int column = 0; column < 2; ++column) {
+    std::fill(b.begin(), b.end(), 0.0);
+    for (int q = 0; q < 8; ++q) b[load.dofs[q]] += column == 0 ? load.v(q) : load.phi(q);
+    solver.solve_in_place(b.data());
+    for (std::size_t r = 0; r < rp.size(); ++r) {
+      std::complex<double> v = 0, phi = 0;
+      for (int q = 0; q < 8; ++q) v += rp[r].v(q) * b[rp[r].dofs[q]], phi += rp[r].phi(q) * b[rp[r].dofs[q]];
+      (column == 0 ? out[r].vv : out[r].vp) = v;
+      (column == 0 ? out[r].pv : out[r].pp) = phi;
+    }
+  }
+  return out;
+}
+
 }  // namespace railnoise::dynamics

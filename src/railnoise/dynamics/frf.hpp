@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "railnoise/core/band_matrix.hpp"
+#include "railnoise/track/analytic_lateral.hpp"
+#include "railnoise/track/fe_lateral.hpp"
 #include "railnoise/track/fe_track.hpp"
 
 namespace railnoise::dynamics {
@@ -99,6 +101,13 @@ std::vector<FrfCurve> harmonic_receptances(const track::FeTrack& T,
 std::vector<std::vector<std::complex<double>>> transfer_receptances(
     const track::FeTrack& T, double x_force_m, const std::vector<double>& x_response_m,
     const std::vector<double>& f_Hz, const NonReflectingEnds* ends = nullptr);
+
+// The lateral-torsional FE rail (track/fe_lateral.hpp) under a harmonic lateral force Q (through
+// the shear centre) and torque T at x_force_m: (v, phi) at each x_response_m per unit Q (vv, pv) and
+// per unit T (vp, pp), the rail's material damping as its complex stiffness K*(w) (as
+// harmonic_receptances). Loads and responses interpolated by the element's shape functions.
+std::vector<track::analytic::Mat2> lateral_receptances(const track::FeLateralTrack& T, double x_force_m,
+                                                       const std::vector<double>& x_response_m, double omega);
 
 // Local maxima of |H| (interior points higher than both neighbours).
 std::vector<double> receptance_peaks(const std::vector<double>& f, const std::vector<std::complex<double>>& H);

@@ -108,6 +108,12 @@ class FeTrack {
   int support_of_sleeper(int sleeper_index) const;  // -1 if absent
   const std::vector<double>& rail_node_x() const { return rail_node_x_; }
   std::size_t element_count() const { return rail_elements_.size(); }
+  // Rail element e's nodes (indices into rail_node_x()) and the rail piece a node lies on (for
+  // models that share the rail's mesh, e.g. the lateral-torsional track of fe_lateral.hpp).
+  std::pair<int, int> rail_element_nodes(std::size_t e) const { return {rail_elements_[e].node1, rail_elements_[e].node2}; }
+  int rail_node_piece(int node) const { return rail_node_piece_[node]; }
+  // The rail node on which support s sits.
+  int support_rail_node(int s) const { return rail_node_at(layout_.supports[s].x_m, "a support"); }
   double max_element_length() const;
   double min_element_length() const;
   // Degrees of freedom at an outer end of the track (right = false: x_min, true: x_max): the rail
