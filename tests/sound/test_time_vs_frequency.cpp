@@ -51,6 +51,28 @@ TEST(TimeVsFrequency, RollingNoiseAgrees) {
       }
   }
   EXPECT_GE(compared, 10);
+
+  // Issue 10: the lateral-torsional rail in both domains. The rail's lateral sound power per band
+  // (rho c sigma_lat S <v_lat^2> over the field) from 200 Hz to 2 kHz, and its ratio to the vertical
+  // rail's, which the same random force drives in both (so the ratio does not scatter with the
+  // realisation as the levels do).
+  ASSERT_EQ(st.power_rail_lateral_W.size(), st.power_rail_W.size());
+  int lateral = 0;
+  for (std::size_t b = 0; b < st.bands.size(); ++b) {
+    const double f = st.bands.bands[b].centre;
+    if (f < 190 || f > 2100) continue;
+    for (std::size_t q = 0; q < sfr.bands.size(); ++q)
+      if (sfr.bands.bands[q].index == st.bands.bands[b].index) {
+        const double lt = 10 * std::log10(st.power_rail_lateral_W[b]), lf = 10 * std::log10(sfr.power_rail_lateral_W[q]);
+        const double rt = lt - 10 * std::log10(st.power_rail_W[b]), rf = lf - 10 * std::log10(sfr.power_rail_W[q]);
+        std::printf("%6.0f Hz: rail_lateral power time %.2f dB, frequency %.2f dB; lateral - vertical %.2f / %.2f dB\n",
+                    f, lt + 120, lf + 120, rt, rf);
+        EXPECT_NEAR(lt, lf, 3.0) << f << " Hz";
+        EXPECT_NEAR(rt, rf, 2.0) << f << " Hz";
+        ++lateral;
+      }
+  }
+  EXPECT_GE(lateral, 10);
 }
 
 // Issue 5's check: averaged over 4 seeds of 12 m at 100 km/h (band scatter about 0.5 dB at

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "railnoise/core/error.hpp"
+#include "railnoise/dynamics/lateral_step.hpp"
 #include "railnoise/dynamics/newmark.hpp"
 #include "railnoise/dynamics/rail_point.hpp"
 
@@ -44,38 +45,64 @@ double contact_tangent(double C_H, double F, double local_compliance) {
 
 }  // namespace
 
+namespace {
+
+// The static stiffness of track, lateral rail (when coupled) and vehicle in one sparse matrix:
+// track DOFs first, then the lateral rail's, then the vehicle's.
+Eigen::SparseMatrix<double> static_stiffness(const InteractionModel& m, int nl) {
+  const auto& V = *m.vehicle;
+  const int nt = m.track->dof_count(), nv = V.dof_count(), n = nt + nl + nv;
+  std::vector<Eigen::Triplet<double>> trip;
+  auto add = [&](const Eigen::SparseMatrix<double>& A, int offset) {
+    for (int k = 0; k < A.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
+        trip.emplace_back(offset + it.row(), offset + it.col(), it.value());
+  };
+  add(m.track->stiffness().to_sparse(), 0);
+  if (nl > 0) add(m.lateral->track->stiffness().to_sparse(), nt);
+  for (int i = 0; i < nv; ++i)
+    for (int j = 0; j < nv; ++j)
+      if (V.K(i, j) != 0.0) trip.emplace_back(nt + nl + i, nt + nl + j, V.K(i, j));
+  Eigen::SparseMatrix<double> K(n, n);
+  K.setFromTriplets(trip.begin(), trip.end());
+  return K;
+}
+
+}  // namespace
+
 StaticState static_equilibrium(const InteractionModel& m, const std::vector<double>& contact_x,
                                const std::vector<double>& drops) {
   const auto& T = *m.track;
   const auto& V = *m.vehicle;
-  const int nt = T.dof_count(), nv = V.dof_count(), n = nt + nv;
+  const int nl = m.lateral ? m.lateral->track->dof_count() : 0;
+  const int nt = T.dof_count(), nv = V.dof_count(), n = nt + nl + nv, ov = nt + nl;
   const int nw = static_cast<int>(V.wheel_dofs.size());
-  std::vector<Eigen::Triplet<double>> trip;
-  const Eigen::SparseMatrix<double> Kt = T.stiffness().to_sparse();
-  for (int k = 0; k < Kt.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(Kt, k); it; ++it) trip.emplace_back(it.row(), it.col(), it.value());
-  for (int i = 0; i < nv; ++i)
-    for (int j = 0; j < nv; ++j)
-      if (V.K(i, j) != 0.0) trip.emplace_back(nt + i, nt + j, V.K(i, j));
-  Eigen::SparseMatrix<double> K(n, n);
-  K.setFromTriplets(trip.begin(), trip.end());
+  const Eigen::SparseMatrix<double> K = static_stiffness(m, nl);
 
-  VectorXd f(n);
+  VectorXd f = VectorXd::Zero(n);
   for (int i = 0; i < nt; ++i) f(i) = T.gravity_load()[i];
   f.tail(nv) = V.gravity;
 
   std::vector<track::RailPoint> pts;
+  std::vector<LateralContactPoint> lpts;
   for (int w = 0; w < nw; ++w) pts.push_back(T.rail_point(contact_x[w]));
+  if (m.lateral)
+    for (int w = 0; w < nw; ++w) lpts.push_back(lateral_contact_point(*m.lateral, contact_x[w]));
 
-  auto gap = [&](int w, const VectorXd& yy) {
-    return yy(nt + V.wheel_dofs[w]) - dot4(pts[w], yy.data()) - drops[w];
-  };
-  // b_w = [N on the rail DOFs; -1 on the wheel DOF]: the contact force F_w acts as +b_w F_w.
+  // b_w = [N on the rail DOFs; e N_phi on the lateral rail's; -1 on the wheel DOF]: the contact
+  // force F_w acts as +b_w F_w, and the gap is -b_w . y - drop.
   auto contact_vector = [&](int w) {
     std::vector<std::pair<int, double>> b;
     for (int q = 0; q < 4; ++q) b.emplace_back(pts[w].dofs[q], pts[w].shape(q));
-    b.emplace_back(nt + V.wheel_dofs[w], -1.0);
+    if (m.lateral)
+      for (int q = 0; q < 8; ++q) b.emplace_back(nt + lpts[w].p.dofs[q], lpts[w].torque(q));
+    b.emplace_back(ov + V.wheel_dofs[w], -1.0);
     return b;
+  };
+  auto gap = [&](int w, const VectorXd& yy) {
+    double g = -drops[w];
+    for (auto [i, bi] : contact_vector(w)) g -= bi * yy(i);
+    return g;
   };
   auto solve = [&](const std::vector<double>& k, const VectorXd& rhs) {
     std::vector<Eigen::Triplet<double>> jt;
@@ -116,6 +143,7 @@ StaticState static_equilibrium(const InteractionModel& m, const std::vector<doub
   }
   StaticState s;
   s.u = y.head(nt);
+  s.lateral_u = y.segment(nt, nl);
   s.z = y.tail(nv);
   s.force.resize(nw);
   for (int w = 0; w < nw; ++w)

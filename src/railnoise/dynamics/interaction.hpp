@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 
 #include "railnoise/excitation/rolling_circle.hpp"
 #include "railnoise/field/vibration_field.hpp"
+#include "railnoise/track/fe_lateral.hpp"
 #include "railnoise/track/fe_track.hpp"
 #include "railnoise/vehicle/vehicle_model.hpp"
 
@@ -27,6 +29,18 @@ struct Probe {
   int vehicle_dof = -1; // wheel
 };
 
+// The lateral-torsional rail coupled at the contact (issue 10; frequency/lateral.hpp's model in the
+// time domain): the vertical contact displacement is w + e phi (the vertical force twists the rail
+// by e F_z), the lateral head displacement v + h_c phi, tied by a lateral contact spring k_y to the
+// wheel's lateral mass (a rigid wheel laterally) or free (no lateral force).
+struct LateralContact {
+  const track::FeLateralTrack* track = nullptr;
+  double offset_m = 0.01;                   // e: contact from the rail centreline
+  double height_m = 0.13;                   // h_c: contact above the shear centre
+  std::optional<double> stiffness_N_per_m;  // k_y; nullopt: free
+  std::vector<double> wheel_mass_kg;        // per wheel: its lateral (axial) mass
+};
+
 // Everything the integrator needs, assembled.
 struct InteractionModel {
   const track::FeTrack* track = nullptr;
@@ -38,6 +52,7 @@ struct InteractionModel {
   // field_sleepers, every sleeper's velocity, recorded like the probes.
   std::vector<double> field_rail_x_m;
   bool field_sleepers = false;
+  std::optional<LateralContact> lateral;  // absent: vertical motion only
 };
 
 struct SolverSettings {
@@ -75,12 +90,16 @@ struct InteractionResult {
   int record_every = 1;  // recorded instants are every record_every-th step
   double wall_time_s = 0;
   Eigen::VectorXd static_track_displacement;  // u at equilibrium
+  // Lateral coupling, per wheel at the recorded instants: the lateral contact force (N) and the
+  // railhead's lateral velocity at the contact (m/s); empty for a vertical model.
+  std::vector<std::vector<double>> lateral_force_N, rail_lateral_v;
 };
 
 // Static equilibrium of track + vehicle under gravity with the nonlinear contact at the initial
 // positions (Newton; exact Hertz law). Returns track and vehicle displacements and contact forces.
 struct StaticState {
   Eigen::VectorXd u, z, force;
+  Eigen::VectorXd lateral_u;  // the lateral-torsional rail (static roll under e F_z), when coupled
 };
 StaticState static_equilibrium(const InteractionModel& m, const std::vector<double>& contact_x,
                                const std::vector<double>& drops);

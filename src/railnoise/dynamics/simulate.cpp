@@ -9,11 +9,13 @@
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "railnoise/core/band_matrix.hpp"
 #include "railnoise/core/dispatch.hpp"
 #include "railnoise/core/error.hpp"
 #include "railnoise/dynamics/interaction.hpp"
+#include "railnoise/dynamics/lateral_step.hpp"
 #include "railnoise/dynamics/newmark.hpp"
 #include "railnoise/dynamics/rail_point.hpp"
 #include "railnoise/dynamics/viscoelastic.hpp"
@@ -33,6 +35,7 @@ struct State {
   // velocity plus dt/2 times the acceleration, evaluated only where it is recorded).
   const VectorXd* v_base = nullptr;
   double v_c = 0.0;
+  std::optional<LateralState> lat;      // the lateral-torsional rail and the wheels' lateral motion
 };
 
 // Wheel histories, probes and vibration field at the recorded instants, and the force statistics.
@@ -61,6 +64,7 @@ class Recorder {
     r_.t_s.push_back(t);
     record_wheels(n, t, x);
     record_field(x);
+    record_lateral(x);
     record_probes(x);
   }
 
@@ -84,6 +88,7 @@ class Recorder {
     f.sampling_rate_Hz = 1.0 / (s_.dt_s * s_.record_every);
     f.t_s = r_.t_s;
     for (const auto& w : r_.wheels) f.wheel_v.push_back(w.wheel.v);
+    f.wheel_axial_v = std::move(wheel_axial_);
   }
 
  private:
@@ -109,6 +114,27 @@ class Recorder {
     }
     for (auto& h : f.rail_v) h.reserve(rows);
     for (auto& h : f.sleeper_v) h.reserve(rows);
+    if (!m_.lateral) return;
+    // The railhead's lateral velocity (v + h_c phi) at the rail field points, the wheels' axial one.
+    for (double x : m_.field_rail_x_m) lateral_field_.push_back(lateral_contact_point(*m_.lateral, x));
+    f.rail_lateral_v.assign(lateral_field_.size(), {});
+    for (auto& h : f.rail_lateral_v) h.reserve(rows);
+    wheel_axial_.assign(m_.vehicle->wheel_dofs.size(), {});
+    r_.lateral_force_N.assign(m_.vehicle->wheel_dofs.size(), {});
+    r_.rail_lateral_v.assign(m_.vehicle->wheel_dofs.size(), {});
+  }
+
+  void record_lateral(const State& x) {
+    if (!x.lat) return;
+    const LateralState& l = *x.lat;
+    auto& f = r_.field;
+    for (std::size_t k = 0; k < lateral_field_.size(); ++k)
+      f.rail_lateral_v[k].push_back(lateral_field_[k].head_dot(l.v_base->data()) + l.v_c * lateral_field_[k].head_dot(l.a.data()));
+    for (std::size_t w = 0; w < wheel_axial_.size(); ++w) {
+      wheel_axial_[w].push_back(l.ywv(static_cast<int>(w)));
+      r_.lateral_force_N[w].push_back(l.Fy(static_cast<int>(w)));
+      r_.rail_lateral_v[w].push_back(l.pts[w].head_dot(l.v_base->data()) + l.v_c * l.pts[w].head_dot(l.a.data()));
+    }
   }
 
   void record_wheels(std::size_t n, double t, const State& x) {
@@ -166,6 +192,8 @@ class Recorder {
   const SolverSettings& s_;
   InteractionResult& r_;
   std::vector<track::RailPoint> probe_points_, field_points_;
+  std::vector<LateralContactPoint> lateral_field_;
+  std::vector<std::vector<double>> wheel_axial_;
 };
 
 // y += H c for the n x 4 column-major H of a wheel's compliance columns (dispatched).
@@ -194,6 +222,7 @@ class NewmarkStepper {
     zr_.resize(nv);
     x.v_base = &x.v;
     x.v_c = 0.0;
+    if (m.lateral) lat_.emplace(*m.lateral, dt, *x.lat);
   }
 
   void step(std::size_t n) {
@@ -213,6 +242,7 @@ class NewmarkStepper {
     rv_ += V_.gravity;
     z_old_ = x_.z;
     x_.z.noalias() = Gv_ * rv_;
+    if (lat_) lat_->predict();
   }
 
   // Columns of Keff^{-1} for the 4 DOFs of the element under wheel w, refreshed only when the
@@ -256,6 +286,7 @@ class NewmarkStepper {
   // Hertz forces: nonlinear Gauss-Seidel over the wheels (exact scalar solves; cross terms small).
   void contact(std::size_t n1) {
     compliances(n1);
+    if (lat_) return coupled(n1);
     const int nw = static_cast<int>(H_.size());
     const double C_H = m_.hertz_constant;
     auto& F = x_.F;
@@ -276,8 +307,20 @@ class NewmarkStepper {
     }
   }
 
+  // With the lateral rail: its terms join the contact equations (dynamics/lateral_step.hpp).
+  void coupled(std::size_t n1) {
+    std::vector<double> cx(H_.size());
+    for (std::size_t w = 0; w < cx.size(); ++w) cx[w] = m_.trajectories[w].contact_x_m[n1];
+    lat_->points(cx);
+    terms_.dstar = dstar_;
+    terms_.A = A_;
+    lat_->add_terms(terms_);
+    coupled_contact(terms_, m_.hertz_constant, x_.F, x_.lat->Fy, x_.delta_prev, n1 * dt_);
+  }
+
   // Adds the response to the contact forces, then the Newmark updates of v and a.
   void correct() {
+    if (lat_) lat_->correct(x_.F);
     for (std::size_t w = 0; w < H_.size(); ++w) {
       const double F = x_.F(static_cast<int>(w));
       if (F != 0.0) add_4_columns(static_cast<int>(rhs_->size()), H_[w].data(), F * x_.pts[w].shape, rhs_->data());
@@ -301,6 +344,8 @@ class NewmarkStepper {
   Eigen::MatrixXd A_;
   VectorXd* rhs_ = nullptr;  // the integrator's predicted displacement, then u_{n+1}
   VectorXd dstar_, col_, rv_, z_old_, zr_;
+  std::optional<LateralNewmark> lat_;  // the lateral-torsional rail, when coupled
+  CoupledContactTerms terms_;
 };
 
 // The central difference scheme's vector passes (dispatched: core/dispatch.hpp).
@@ -332,6 +377,7 @@ class CentralDifferenceStepper {
     zvh_ = VectorXd::Zero(nv);
     force_.resize(nt);
     fv_.resize(nv);
+    if (m.lateral) lat_.emplace(*m.lateral, dt, *x.lat);
     contact_and_accelerations(0);
     x.v_base = &vh_;
     x.v_c = 0.5 * dt;
@@ -354,6 +400,7 @@ class CentralDifferenceStepper {
     for (auto& d : damping_) d.advance(u_prev_.data(), x_.u.data());
     zvh_ += dt_ * x_.za;
     x_.z += dt_ * zvh_;
+    if (lat_) lat_->predict();
   }
 
   // Hertz forces at step n from the new displacements, then the accelerations.
@@ -361,10 +408,16 @@ class CentralDifferenceStepper {
     const double C_H = m_.hertz_constant;
     auto& F = x_.F;
     const int nw = static_cast<int>(V_.wheel_dofs.size());
+    if (lat_) {
+      std::vector<double> cx(nw);
+      for (int w = 0; w < nw; ++w) cx[w] = m_.trajectories[w].contact_x_m[n];
+      lat_->points(cx);  // and the lateral contact forces of the new displacements
+    }
     for (int w = 0; w < nw; ++w) {
       auto& p = x_.pts[w];
       p = T_.rail_point(m_.trajectories[w].contact_x_m[n]);
-      const double d0 = x_.z(V_.wheel_dofs[w]) - dot4(p, x_.u.data()) - m_.trajectories[w].drop_m[n];
+      const double d0 = x_.z(V_.wheel_dofs[w]) - dot4(p, x_.u.data()) - m_.trajectories[w].drop_m[n] -
+                        (lat_ ? lat_->vertical_offset(w) : 0.0);
       F(w) = solve_hertz_scalar(C_H, d0, p.local_compliance, x_.delta_prev[w]);
       x_.delta_prev[w] = F(w) > 0 ? std::cbrt((F(w) / C_H) * (F(w) / C_H)) : 0.0;
     }
@@ -382,6 +435,7 @@ class CentralDifferenceStepper {
     }
     scale(static_cast<int>(force_.size()), minv_.data(), force_.data(), x_.a.data());
     x_.za = mvinv_.cwiseProduct(fv_);
+    if (lat_) lat_->accelerations(F);
   }
 
   const InteractionModel& m_;
@@ -393,6 +447,7 @@ class CentralDifferenceStepper {
   const DiagonalBandOperator Ks_, Cs_;
   std::vector<ViscoelasticForces> damping_;  // material damping of the rail and pads
   VectorXd minv_, mvinv_, vh_, zvh_, force_, fv_, u_prev_;
+  std::optional<LateralExplicit> lat_;  // the lateral-torsional rail, when coupled
 };
 
 // Static equilibrium at t = 0: the initial state, at rest.
@@ -419,6 +474,7 @@ State initial_state(const InteractionModel& m, InteractionResult& res) {
   x.delta_prev.assign(nw, 0.0);
   for (int w = 0; w < nw; ++w) x.pts.push_back(T.rail_point(cx0[w]));
   x.v_base = &x.v;
+  if (m.lateral) x.lat = lateral_initial_state(*m.lateral, st.lateral_u, cx0);
   return x;
 }
 
@@ -452,6 +508,8 @@ InteractionResult simulate(const InteractionModel& m, const SolverSettings& s, c
   res.record_every = s.record_every;
   Recorder rec(m, s, res);
   State x = initial_state(m, res);
+  x.v_base = &x.v;  // into this State (initial_state's pointers were into its own copy)
+  if (x.lat) x.lat->v_base = &x.lat->v;
   const VectorXd fg = Eigen::Map<const VectorXd>(T.gravity_load().data(), T.dof_count());
   rec.record(0, 0.0, x);
   rec.statistics(0, 0.0, x);

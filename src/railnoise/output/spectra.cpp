@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "railnoise/core/error.hpp"
@@ -280,6 +282,19 @@ std::vector<BandSignal> run_band_signals(const dynamics::InteractionResult& r) {
     s.push_back({fmt::format("wheel_acceleration_m_per_s2[{}]", w.name), Quantity::acceleration, w.wheel.a});
     s.push_back({fmt::format("rail_velocity_m_per_s[{}]", w.name), Quantity::velocity, w.rail.v});
     s.push_back({fmt::format("rail_acceleration_m_per_s2[{}]", w.name), Quantity::acceleration, w.rail.a});
+  }
+  // The lateral-torsional rail (issue 10), when coupled; a free lateral contact (no lateral force,
+  // the wheel still laterally) has no lateral force or wheel axial signal to write.
+  const auto nonzero = [](const std::vector<double>& v) {
+    return std::any_of(v.begin(), v.end(), [](double x) { return x != 0.0; });
+  };
+  for (std::size_t w = 0; w < r.lateral_force_N.size(); ++w) {
+    const auto& name = r.wheels[w].name;
+    if (nonzero(r.lateral_force_N[w]))
+      s.push_back({fmt::format("lateral_contact_force_N[{}]", name), Quantity::force, r.lateral_force_N[w]});
+    s.push_back({fmt::format("rail_lateral_velocity_m_per_s[{}]", name), Quantity::velocity, r.rail_lateral_v[w]});
+    if (w < r.field.wheel_axial_v.size() && nonzero(r.field.wheel_axial_v[w]))
+      s.push_back({fmt::format("wheel_axial_velocity_m_per_s[{}]", name), Quantity::velocity, r.field.wheel_axial_v[w]});
   }
   for (std::size_t k = 0; k < r.probes.size(); ++k) {
     s.push_back({fmt::format("velocity_m_per_s[{}]", r.probe_names[k]), Quantity::velocity, r.probes[k].v});

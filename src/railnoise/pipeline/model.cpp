@@ -11,6 +11,7 @@
 #include "railnoise/excitation/rolling_circle.hpp"
 #include "railnoise/pipeline/surfaces.hpp"
 #include "railnoise/signal/bands.hpp"
+#include "railnoise/dynamics/lateral_step.hpp"
 #include "railnoise/track/rail_section.hpp"
 
 namespace railnoise::pipeline {
@@ -49,7 +50,9 @@ double accuracy_time_step(const Case& c) { return 1.0 / (20.0 * c.run.max_freque
 // stiffness at 10 times the static load.
 double stable_time_step(const Model& m) {
   const double k_contact = contact::hertz_patch(m.hertz, 10.0 * m.static_wheel_load_N()).linear_stiffness_N_per_m;
-  return 2.0 / dynamics::highest_natural_frequency(*m.track, k_contact);
+  double w = dynamics::highest_natural_frequency(*m.track, k_contact);
+  if (m.interaction.lateral) w = std::max(w, dynamics::highest_lateral_frequency(*m.interaction.lateral, k_contact));
+  return 2.0 / w;
 }
 
 struct SchemeChoice {
@@ -238,6 +241,7 @@ Model build_located(const Case& input, const std::function<void(double)>& geomet
   m.bending_wavelength_at_max_frequency_m = tb.wavelength_m;
   m.track = std::make_unique<track::FeTrack>(tb.layout);
   build_contact(m);
+  build_lateral_track(m);
   if (choose) {
     const SchemeChoice choice = choose_scheme(m, tb);
     explicit_scheme = choice.explicit_scheme;
@@ -246,6 +250,7 @@ Model build_located(const Case& input, const std::function<void(double)>& geomet
     if (!explicit_scheme && c.track.mass_matrix == "lumped" && input.track.mass_matrix == "auto") {
       c.track.mass_matrix = "consistent";  // newmark's default: the track again with the consistent mass
       m.track = std::make_unique<track::FeTrack>(build_track_layout(c, x_lo, x_hi, false).layout);
+      build_lateral_track(m);
     }
   }
 
@@ -280,6 +285,7 @@ Model& Model::operator=(Model&& o) noexcept {
   resolved = std::move(o.resolved);
   rail = std::move(o.rail);
   track = std::move(o.track);
+  lateral_track = std::move(o.lateral_track);
   vehicle = std::move(o.vehicle);
   hertz = o.hertz;
   rail_surface = std::move(o.rail_surface);
@@ -294,6 +300,7 @@ Model& Model::operator=(Model&& o) noexcept {
   id = o.id;
   interaction.track = track.get();
   interaction.vehicle = &vehicle;
+  if (interaction.lateral) interaction.lateral->track = lateral_track.get();
   return *this;
 }
 

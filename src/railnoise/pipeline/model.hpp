@@ -22,6 +22,7 @@
 #include "railnoise/pipeline/resources.hpp"
 #include "railnoise/roughness/contact_filter.hpp"
 #include "railnoise/roughness/spectrum.hpp"
+#include "railnoise/track/fe_lateral.hpp"
 #include "railnoise/track/fe_track.hpp"
 #include "railnoise/vehicle/vehicle_model.hpp"
 
@@ -33,6 +34,7 @@ struct Model {
   config::Case resolved;  // the case with every "auto" replaced by the value used
   track::RailSection rail;
   std::unique_ptr<track::FeTrack> track;
+  std::unique_ptr<track::FeLateralTrack> lateral_track;  // time domain with track.lateral (issue 10)
   vehicle::VehicleModel vehicle;
   contact::HertzConstants hertz;
   excitation::RailSurface rail_surface;
@@ -61,6 +63,10 @@ struct Model {
 // ResourceError when the run's estimate exceeds run.max_memory (before anything large is
 // allocated). geometry_progress(fraction) follows the rolling-circle precomputation of long runs.
 Model build(const config::Case& c, const std::function<void(double)>& geometry_progress = {});
+
+// The time domain's lateral-torsional rail on m.track's mesh and its contact coupling
+// (m.interaction.lateral); none for track.lateral = false or the frequency domain.
+void build_lateral_track(Model& m);
 
 // Cross-field checks; all problems at once (railnoise check).
 std::vector<Diagnostic> validate_case(const config::Case& c);

@@ -159,7 +159,8 @@ TrackBuild build_track_layout(Case& c, double x_lo, double x_hi, bool lumped) {
   TrackBuild tb;
   tb.rail = track::resolve_rail_section(c.track.rail);
   track::record_rail_section(tb.rail, c.track.rail);
-  // Issue 10: the lateral properties used by the frequency domain, echoed in case.resolved.toml.
+  // Issue 10: the lateral properties used by the frequency domain, echoed in case.resolved.toml (the
+  // time domain records them in build_lateral_track).
   if (c.track.lateral && c.run.domain == "frequency")
     track::record_lateral_section(track::resolve_lateral_section(c.track.rail, tb.rail), c.track.rail);
   const an::BeamProperties beam = track::analytic_beam(tb.rail);

@@ -317,11 +317,24 @@ std::vector<std::string> plausibility_warnings(const Case& c) {
   return w;
 }
 
-// Issue 10: the time-domain engine is still vertical only; lateral keys the user gives are unused there.
+// Issue 10: with track.lateral = false the lateral keys the user gives are unused (both domains);
+// with it, the time domain's lateral supports ignore the per-sleeper overrides and the fishplate's
+// lateral bending (the rail ends are free laterally at the gap).
 static std::vector<std::string> unused_lateral_warnings(const Case& c) {
+  std::vector<std::string> w;
+  if (c.track.lateral) {
+    if (c.run.domain == "frequency") return w;
+    if (!c.track.support_overrides.empty())
+      w.push_back("track.support_overrides change the vertical supports only: the time-domain lateral-torsional rail "
+                  "has the track.support lateral and rotational pads at every sleeper");
+    if (c.track.joint.enabled && c.track.joint.fishplate.enabled)
+      w.push_back("track.joint.fishplate is vertical only: the time-domain lateral-torsional rail ends are free "
+                  "laterally at the gap (the fishplate's lateral bending is not modelled)");
+    return w;
+  }
   std::vector<std::string> given;
   for (const char* key :
-       {"track.lateral", "track.rail.lateral_second_moment", "track.rail.lateral_shear_coefficient",
+       {"track.rail.lateral_second_moment", "track.rail.lateral_shear_coefficient",
         "track.rail.torsion_constant", "track.rail.warping_constant", "track.rail.polar_moment",
         "track.rail.shear_centre_height", "track.rail.centroid_height", "track.rail.contact_height",
         "track.support.lateral_pad_stiffness", "track.support.lateral_pad_damping",
@@ -330,10 +343,10 @@ static std::vector<std::string> unused_lateral_warnings(const Case& c) {
         "track.support.lateral_ballast_damping", "contact.lateral_offset", "contact.lateral",
         "contact.lateral_stiffness"})
     if (!c.locate(key).text.empty()) given.push_back(key);
-  if (given.empty()) return {};
-  return {fmt::format("the time-domain engine models vertical motion only (the lateral and torsional rail is in "
-                      "run.domain = \"frequency\" so far): these settings are not used in this run: {}",
-                      fmt::join(given, ", "))};
+  if (!given.empty())
+    w.push_back(fmt::format("track.lateral = false (vertical motion only): these settings are not used in this run: {}",
+                            fmt::join(given, ", ")));
+  return w;
 }
 
 std::vector<std::string> unused_input_warnings(const Case& c) {
@@ -354,6 +367,7 @@ std::vector<std::string> unused_input_warnings(const Case& c) {
     std::vector<std::string> w = unused_train_warnings(c);
     for (auto& v : unused_vtk_warnings(c)) w.push_back(std::move(v));
     for (auto& x : unused_auralisation_warnings(c)) w.push_back(std::move(x));
+    for (auto& x : unused_lateral_warnings(c)) w.push_back(std::move(x));
     if (!unused.empty())
       w.push_back(fmt::format("run.domain = \"frequency\" ignores these settings of the time-domain engine: {}",
                               fmt::join(unused, ", ")));

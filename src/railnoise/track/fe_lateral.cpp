@@ -127,7 +127,8 @@ Eigen::Matrix<double, 8, 8> FeLateralTrack::element_mass(const LateralRailProper
   }
   if (lumped) {
     const double scale = p.rhoIp * L / (mr(0, 0) + mr(2, 2));
-    mr = (scale * mr.diagonal()).asDiagonal();
+    const Eigen::Vector4d diag = scale * mr.diagonal();
+    mr = diag.asDiagonal();
     mc = Eigen::Matrix4d::Zero();
     mc(0, 0) = mc(2, 2) = 0.5 * p.mass_per_m * p.centroid_offset_m * L;
   }

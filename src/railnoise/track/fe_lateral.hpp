@@ -80,6 +80,7 @@ class FeLateralTrack {
   int sleeper_dof(int support) const { return sleeper_dofs_[support]; }  // -1: rigid sleeper
   // DOF of a rail node: component 0 v, 1 psi, 2 phi, 3 phi'.
   int node_dof(int rail_node, int component) const { return node_base_[rail_node] + component; }
+  int node_count() const { return static_cast<int>(node_base_.size()); }
   // Rail node DOFs (v, psi, phi, phi') at an outer end (right = false: x_min).
   std::vector<int> outer_end_dofs(bool right) const;
 
