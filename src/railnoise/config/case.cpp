@@ -226,7 +226,8 @@ void visit(FieldVisitor& v, TrackOptions& o) {
              "damping per metre of rail at the very end; it grows as the square of the depth into the zone");
   v.boolean("lateral", o.lateral,
             "lateral bending and torsion of the rail, coupled to the vertical motion at the contact "
-            "(docs/models.md); run.domain = frequency only so far (the time domain stays vertical)");
+            "(docs/models.md §13): the analytic rail in the frequency domain, the FE lateral-torsional "
+            "rail in the time domain");
 }
 
 void visit(FieldVisitor& v, FlatOptions& o) {

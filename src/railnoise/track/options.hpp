@@ -105,7 +105,7 @@ struct TrackOptions {
   bool absorbing_ends = false;
   double absorbing_length_m = 15.0;
   double absorbing_damping_N_s_per_m2 = 1e5;
-  // Lateral/torsional rail motion coupled at the contact (issue 10): frequency domain only so far.
+  // Lateral/torsional rail motion coupled at the contact (issue 10), in both domains.
   bool lateral = true;
 };
 
