@@ -233,7 +233,8 @@ TEST(LateralTimeDomain, UnusedLateralKeysAreNamed) {
 TEST(LateralTimeDomain, NewmarkAndCentralDifferenceAgree) {
   const std::string file = RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml";
   std::vector<std::string> base = {"vehicle.flats=[]", "track.roughness=\"sato\"", "run.max_frequency=\"5 kHz\"",
-                                   "sound.enabled=false", "run.start_position=\"-1 m\"", "run.travel_distance=\"2 m\""};
+                                   "sound.enabled=false", "run.start_position=\"-1 m\"", "run.travel_distance=\"2 m\"",
+                                   "track.lateral=true"};
   std::vector<output::BandTable> tables;
   for (const char* scheme : {"newmark", "central_difference"}) {
     auto sets = base;
@@ -260,4 +261,28 @@ TEST(LateralTimeDomain, NewmarkAndCentralDifferenceAgree) {
       EXPECT_NEAR(10 * std::log10(a->mean_squares[k] / b->mean_squares[k]), 0.0, 1.0) << what << " " << f << " Hz";
     }
   }
+}
+
+// The time domain's default: without track.lateral the run is vertical only and case.resolved.toml
+// says why; the frequency domain couples the lateral rail; track.lateral = true turns it on.
+TEST(LateralTimeDomain, OffInTheTimeDomainUnlessAskedFor) {
+  const std::string file = RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml";
+  const std::vector<std::string> base = {"vehicle.flats=[]", "track.roughness=\"sato\"", "run.travel_distance=\"0.2 m\"",
+                                         "contact.lateral_offset=\"5 mm\""};
+  const auto td = pipeline::build(config::read_case_file(file, base));
+  EXPECT_FALSE(td.resolved.track.lateral);
+  EXPECT_FALSE(td.interaction.lateral.has_value());
+  EXPECT_NE(td.lateral_choice.find("track.lateral not given: false in the time domain"), std::string::npos);
+  bool named = false;
+  for (const auto& w : td.warnings)
+    named = named || (w.find("the time domain's default") != std::string::npos && w.find("contact.lateral_offset") != std::string::npos);
+  EXPECT_TRUE(named) << "the unused lateral key is named";
+  auto on = base;
+  on.push_back("track.lateral=true");
+  const auto tl = pipeline::build(config::read_case_file(file, on));
+  EXPECT_TRUE(tl.interaction.lateral.has_value());
+  EXPECT_TRUE(tl.lateral_choice.empty());
+  auto fd = base;
+  fd.push_back("run.domain=\"frequency\"");
+  EXPECT_TRUE(pipeline::build(config::read_case_file(file, fd)).resolved.track.lateral);
 }

@@ -232,7 +232,9 @@ void visit(FieldVisitor& v, TrackOptions& o) {
   v.boolean("lateral", o.lateral,
             "lateral bending and torsion of the rail, coupled to the vertical motion at the contact "
             "(docs/models.md §13): the analytic rail in the frequency domain, the FE lateral-torsional "
-            "rail in the time domain");
+            "rail in the time domain. Not given: true in the frequency domain, false in the time domain (its "
+            "lateral rail is not yet validated against the frequency domain: docs/validation.md; "
+            "case.resolved.toml says so)");
 }
 
 void visit(FieldVisitor& v, FlatOptions& o) {

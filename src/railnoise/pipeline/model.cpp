@@ -226,12 +226,25 @@ std::string resolve_spectrum_window(Case& c) {
                    "the large low-frequency motion out of the high bands";
 }
 
+// track.lateral not given: the frequency domain couples the lateral-torsional rail, the time domain
+// runs vertical only. Its lateral rail passes the FE checks but not yet the comparison with the
+// frequency domain (docs/validation.md, "Time-domain lateral rail"), so it is on only when asked
+// for. Returns the note for case.resolved.toml ("" when the user chose).
+std::string resolve_time_domain_lateral(Case& c) {
+  if (c.run.domain == "frequency" || !c.locate("track.lateral").text.empty() || !c.track.lateral) return {};
+  c.track.lateral = false;
+  return "track.lateral not given: false in the time domain (vertical motion only; the time-domain lateral-torsional "
+         "rail is not yet validated against the frequency domain, docs/validation.md); set track.lateral = true to "
+         "include it";
+}
+
 Model build_located(const Case& input, const std::function<void(double)>& geometry_progress) {
   if (auto problems = validate_case(input); !problems.empty()) throw InputError(problems);
   Model m;
   m.resolved = input;
   Case& c = m.resolved;
   m.spectrum_window_choice = resolve_spectrum_window(c);
+  m.lateral_choice = resolve_time_domain_lateral(c);
   // scheme = "auto" (time domain) builds the lumped-mass track first and decides once it is meshed.
   const bool choose = c.run.scheme == "auto" && !m.frequency_domain();
   bool explicit_scheme = c.run.scheme == "central_difference";
@@ -308,6 +321,7 @@ Model& Model::operator=(Model&& o) noexcept {
   stable_time_step_s = o.stable_time_step_s;
   scheme_choice = std::move(o.scheme_choice);
   spectrum_window_choice = std::move(o.spectrum_window_choice);
+  lateral_choice = std::move(o.lateral_choice);
   bending_wavelength_at_max_frequency_m = o.bending_wavelength_at_max_frequency_m;
   warnings = std::move(o.warnings);
   estimate = std::move(o.estimate);

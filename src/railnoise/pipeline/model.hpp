@@ -45,6 +45,7 @@ struct Model {
   double stable_time_step_s = 0;  // central difference only (0 for newmark)
   std::string scheme_choice;      // run.scheme = "auto": the scheme it chose and why ("" otherwise)
   std::string spectrum_window_choice;  // output.spectrum_window = "auto": the window and why ("" otherwise)
+  std::string lateral_choice;          // track.lateral not given in the time domain: the note ("" otherwise)
   double bending_wavelength_at_max_frequency_m = 0;
   std::vector<std::string> warnings;
   ResourceEstimate estimate;  // memory and time the solve and the sound stage will take

@@ -344,7 +344,8 @@ static std::vector<std::string> unused_lateral_warnings(const Case& c) {
         "contact.lateral_stiffness"})
     if (!c.locate(key).text.empty()) given.push_back(key);
   if (!given.empty())
-    w.push_back(fmt::format("track.lateral = false (vertical motion only): these settings are not used in this run: {}",
+    w.push_back(fmt::format("track.lateral = false (vertical motion only{}): these settings are not used in this run: {}",
+                            c.locate("track.lateral").text.empty() ? ", the time domain's default" : "",
                             fmt::join(given, ", ")));
   return w;
 }

@@ -60,6 +60,7 @@ std::vector<std::string> resolved_notes(const Model& m) {
   if (!m.scheme_choice.empty()) notes.push_back("run.scheme = \"auto\" chose " + m.scheme_choice);
   if (!m.spectrum_window_choice.empty())
     notes.push_back("output.spectrum_window = \"auto\" chose " + m.spectrum_window_choice);
+  if (!m.lateral_choice.empty()) notes.push_back(m.lateral_choice);
   return notes;
 }
 
