@@ -213,6 +213,55 @@ TEST(DiscreteRail, ApproachesTheContinuousTimoshenkoRailAtLowFrequency) {
   EXPECT_GT(std::abs(discrete_point_receptance(d, w, 0.3)), 3.0 * std::abs(discrete_point_receptance(d, w, 0.0)));
 }
 
+// Slab track with discrete fastenings (issue 10): a slab that cannot move (bending stiffness and
+// mass x 1e12, layer x 1e12) leaves the rail on the pads on a rigid base: the single-layer discrete
+// track of Heckl's method, which this model reduces to exactly when g_s -> 0.
+namespace {
+DiscreteTrack discrete_slab(double scale) {
+  DiscreteTrack d{uic60(), one_layer(60e6, 0.0), 0.6, 40, LoadPosition::span_averaged, 5};
+  d.support.pad_damping_N_s_per_m = 15e3;
+  SlabFoundation f;
+  f.slab.youngs_modulus_Pa = 34.5e9 * scale;
+  f.slab.shear_modulus_Pa = 14.4e9 * scale;
+  f.slab.density_kg_per_m3 = 2500 * scale;
+  f.slab.area_m2 = 1.3 * 0.2;
+  f.slab.second_moment_m4 = 1.3 * 0.008 / 12;
+  f.slab.shear_coefficient = 5.0 / 6.0;
+  f.layer_stiffness_N_per_m2 = 1e8 * scale;
+  f.layer_damping_N_s_per_m2 = 1e5;
+  d.slab = f;
+  return d;
+}
+}  // namespace
+
+TEST(DiscreteSlabTrack, ImmovableSlabGivesTheRailOnPadsOnARigidBase) {
+  DiscreteTrack rigid{uic60(), one_layer(60e6, 0.0), 0.6, 40, LoadPosition::span_averaged, 5};
+  rigid.support.pad_damping_N_s_per_m = 15e3;
+  const DiscreteTrack slab = discrete_slab(1e12);
+  for (double f : {50.0, 300.0, 1070.0, 3000.0})
+    for (double x : {0.0, 0.3}) {
+      const double e = rel(discrete_point_receptance(slab, omega(f), x), discrete_point_receptance(rigid, omega(f), x));
+      EXPECT_LT(e, 1e-6) << f << " Hz, x = " << x;
+    }
+}
+
+// Statically (f -> 0) the pads carry the whole load into the slab and the layer carries it into the
+// ground: the slab's displacement under the fastenings integrates to F / k_layer (the layer's
+// reaction sum_n u_s(x_n) k_l L balances the unit force), and the rail deflects more than the slab.
+TEST(DiscreteSlabTrack, TheLayerCarriesTheLoadAtLowFrequency) {
+  const DiscreteTrack d = discrete_slab(1.0);
+  const auto fields = discrete_slab_fields(d, omega(1.0), {0.0, 0.3});
+  ASSERT_EQ(fields.size(), 2u);
+  for (const auto& f : fields) {
+    cplx sum = 0.0;
+    for (const cplx& u : f.slab_at_fastenings) sum += u * d.sleeper_spacing_m;
+    EXPECT_NEAR(std::abs(sum) * d.slab->layer_stiffness_N_per_m2, 1.0, 0.01);
+    EXPECT_GT(std::abs(f.rail_under_load), std::abs(f.slab_under_load));
+  }
+  const DiscreteTrack ballasted{uic60(), two_layer(), 0.6, 40, LoadPosition::mid_span, 5};
+  EXPECT_THROW(discrete_slab_fields(ballasted, omega(100.0), {0.0}), railnoise::InputError);
+}
+
 TEST(SlabTrack, StiffSlabGivesTheSingleLayerRail) {
   SlabTrack t = reference_slab();
   t.slab_bending_stiffness_N_m2 *= 1e16;  // static slab deflection ~ (EI)^{-1/4}

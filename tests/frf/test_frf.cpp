@@ -60,35 +60,31 @@ std::vector<double> supports_around(const config::Case& c, double x) {
   return xs;
 }
 
-// Slab track: rail (free Timoshenko Green's function g_r) on discrete fastenings K_n to a slab
-// (Timoshenko beam on the resilient layer, Green's function g_s from frequency/receptance):
-// pad forces P solve [diag(1/K) + G_r + G_s] P = g_r(x_n - x_F); u_r = g_r(x - x_F) - sum P g_r.
+// Slab track: the frequency domain's slab model with discrete fastenings (frequency/receptance,
+// DiscreteTrack::slab): rail (free Timoshenko Green's function) on the pads to a Timoshenko slab on
+// the resilient layer, by the Green's-function method. The FE track is the independent side. The
+// library measures x from a fastening: shift by the fastening next to the load.
 cplx slab_reference(const config::Case& c, const an::BeamProperties& rail, double w, double xF, double xr) {
   const auto& so = c.track.slab;
-  an::BeamProperties slab;
-  slab.youngs_modulus_Pa = so.youngs_modulus_Pa;
-  slab.shear_modulus_Pa = so.youngs_modulus_Pa / (2 * (1 + so.poisson_ratio));
-  slab.density_kg_per_m3 = so.density_kg_per_m3;
-  slab.area_m2 = so.width_m * so.thickness_m;
-  slab.second_moment_m4 = so.width_m * std::pow(so.thickness_m, 3) / 12;
-  slab.shear_coefficient = 5.0 / 6.0;
-  const auto gs = frequency::timoshenko_on_foundation_waves(
-      slab, cplx(so.layer_stiffness_N_per_m2, w * so.layer_damping_N_s_per_m2), w);
-  const auto gr = an::timoshenko_free_waves(rail, w);
-  const cplx K(c.track.support.pad_stiffness_N_per_m, w * c.track.support.pad_damping_N_s_per_m);
-  const auto xs = supports_around(c, xF);
-  const auto n = static_cast<Eigen::Index>(xs.size());
-  Eigen::MatrixXcd A(n, n);
-  Eigen::VectorXcd rhs(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    rhs(i) = an::timoshenko_free_receptance(gr, xs[i] - xF);
-    for (Eigen::Index j = 0; j < n; ++j)
-      A(i, j) = an::timoshenko_free_receptance(gr, xs[i] - xs[j]) + gs.receptance(xs[i] - xs[j]) + (i == j ? 1.0 / K : 0.0);
-  }
-  const Eigen::VectorXcd P = A.partialPivLu().solve(rhs);
-  cplx u = an::timoshenko_free_receptance(gr, xr - xF);
-  for (Eigen::Index j = 0; j < n; ++j) u -= P(j) * an::timoshenko_free_receptance(gr, xr - xs[j]);
-  return u;
+  frequency::DiscreteTrack t;
+  t.rail = rail;
+  t.support = track::analytic_support(c.track.support);
+  t.support.single_layer = true;
+  t.sleeper_spacing_m = c.track.sleeper_spacing_m;
+  t.supports_each_side = 60;
+  frequency::SlabFoundation f;
+  f.slab.youngs_modulus_Pa = so.youngs_modulus_Pa;
+  f.slab.shear_modulus_Pa = so.youngs_modulus_Pa / (2 * (1 + so.poisson_ratio));
+  f.slab.density_kg_per_m3 = so.density_kg_per_m3;
+  f.slab.area_m2 = so.width_m * so.thickness_m;
+  f.slab.second_moment_m4 = so.width_m * std::pow(so.thickness_m, 3) / 12;
+  f.slab.shear_coefficient = 5.0 / 6.0;
+  f.layer_stiffness_N_per_m2 = so.layer_stiffness_N_per_m2;
+  f.layer_damping_N_s_per_m2 = so.layer_damping_N_s_per_m2;
+  t.slab = f;
+  const double s = c.track.sleeper_spacing_m, o = c.track.sleeper_offset_m;
+  const double shift = o + std::round((xF - o) / s) * s;
+  return frequency::discrete_transfer_receptances(t, w, xF - shift, {xr - shift})[0];
 }
 
 cplx reference(const config::Case& c, const an::BeamProperties& rail, double w, double xF, double xr) {

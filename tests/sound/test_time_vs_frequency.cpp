@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -116,4 +117,48 @@ TEST(TimeVsFrequency, BandsAgreeWithin1dBAveragedOverSeeds) {
     ++compared;
   }
   EXPECT_GE(compared, 10);
+}
+
+// Issue 10, item 4, on slab track: the urban case as shipped (4 wheels, 160 km/h, 3 m of travel),
+// 4 roughness seeds averaged (energies) in the time domain against the frequency domain's slab with
+// discrete fastenings. Asserted: L_Aeq within 1 dB(A) (the issue); per band 100 Hz - 2 kHz the rail's
+// sound power within 2 dB, the total within 2.5 dB, the slab's and the wheels' within 4.5 dB (a 68 ms
+// record: one seed scatters by 1-4 dB per band, 4 seeds by half that; docs/validation.md has the
+// 8-seed table of bench/domains.py).
+TEST(TimeVsFrequency, SlabTrackAgreesAveragedOverSeeds) {
+  const std::string file = RAILNOISE_SOURCE_DIR "/cases/urban_rolling_noise.toml";
+  const int seeds = 4;
+  std::map<int, std::array<double, 4>> time_W;  // band index -> rail, slab, wheels, total
+  double laeq = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const auto pr = pipeline::build(config::read_case_file(
+        file, {"run.speeds=[]", "track.roughness_seed=" + std::to_string(seed), "sound.passby_model=false"}));
+    const auto r = dynamics::simulate(pr.interaction, pr.settings);
+    const auto s = pipeline::sound(pr, r);
+    laeq += std::pow(10.0, s.receivers.at(0).LAeq_dB / 10) / seeds;
+    for (std::size_t b = 0; b < s.bands.size(); ++b) {
+      auto& w = time_W[s.bands.bands[b].index];
+      const std::array<double, 4> x{s.power_rail_W[b], s.power_sleepers_W[b], s.power_wheels_W[b],
+                                    s.power_rail_W[b] + s.power_sleepers_W[b] + s.power_wheels_W[b]};
+      for (int k = 0; k < 4; ++k) w[k] += x[k] / seeds;
+    }
+  }
+  const auto pf = pipeline::build(config::read_case_file(
+      file, {"run.speeds=[]", "run.domain=\"frequency\"", "sound.passby_model=false"}));
+  const auto sf = pipeline::sound(pf, frequency::vibration_field(pipeline::case_vibration(pf, pipeline::case_spectra(pf))));
+  EXPECT_NEAR(10 * std::log10(laeq), sf.receivers.at(0).LAeq_dB, 1.0);
+  const std::array<double, 4> tolerance{2.0, 4.5, 4.5, 2.5};
+  const std::array<const char*, 4> name{"rail", "slab", "wheels", "total"};
+  int compared = 0;
+  for (std::size_t q = 0; q < sf.bands.size(); ++q) {
+    const double f = sf.bands.bands[q].centre;
+    const auto it = time_W.find(sf.bands.bands[q].index);
+    if (f < 90 || f > 2100 || it == time_W.end()) continue;
+    const std::array<double, 4> y{sf.power_rail_W[q], sf.power_sleepers_W[q], sf.power_wheels_W[q],
+                                  sf.power_rail_W[q] + sf.power_sleepers_W[q] + sf.power_wheels_W[q]};
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(10 * std::log10(it->second[k]), 10 * std::log10(y[k]), tolerance[k]) << name[k] << " at " << f << " Hz";
+    ++compared;
+  }
+  EXPECT_GE(compared, 13);
 }

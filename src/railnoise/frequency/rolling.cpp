@@ -214,6 +214,34 @@ std::vector<cplx> sample_discrete_slab_field(const InteractionSetup& c, int i, d
   return point;
 }
 
+// Sleepers of a discrete track at frequency i: sleeper n moves as T u_r(x_n) (T the pad-sleeper
+// transmissibility, u_r the rail at the support from the discrete solve), not as the rail under the
+// load: with stiff pads the rail above a sleeper moves far less than at mid-span. The field is an
+// exponential A^2 e^{-2 beta_s |x - x_F|} with the sum and the first moment of |T u_r(x_n)|^2
+// (sampled at spacing L: sum = A^2/(beta L), first moment = A^2/(2 beta^2 L)), relative to the
+// rail's contact velocity: T2 = A^2/|u_r(x_F)|^2.
+void sample_discrete_sleeper_field(const InteractionSetup& c, int i, double w, BandSamples& b) {
+  const auto& d = std::get<DiscreteTrack>(c.rail);
+  const double L = d.sleeper_spacing_m;
+  const double T2 = std::norm(sleeper_transmissibility(*c.sleeper, w));
+  std::vector<double> xs;
+  for (int n = -d.supports_each_side; n <= d.supports_each_side; ++n) xs.push_back(n * L);
+  double S0 = 0.0, S1 = 0.0, P = 0.0;
+  for (double xF : c.load_x) {
+    auto x = xs;
+    x.push_back(xF);
+    const std::vector<cplx> u = discrete_transfer_receptances(d, w, xF, x);
+    for (std::size_t n = 0; n < xs.size(); ++n) {
+      S0 += T2 * std::norm(u[n]);
+      S1 += T2 * std::norm(u[n]) * std::abs(xs[n] - xF);
+    }
+    P += std::norm(u.back());
+  }
+  const double beta = S0 / (2.0 * S1);
+  b.bs[i] = beta;
+  b.T2[i] = S0 * beta * L / P;
+}
+
 // Frequency i of a discrete-support rail: contact response averaged over the load positions.
 void sample_discrete(const InteractionSetup& c, int i, double w, cplx aW, BandSamples& b) {
   const auto& d = std::get<DiscreteTrack>(c.rail);
@@ -310,7 +338,8 @@ BandSamples sample_band(const InteractionSetup& c, const signal::Band& band) {
     } else {
       sample_continuous(c, i, w, aW, b);
     }
-    if (c.sleeper) b.T2[i] = std::norm(sleeper_transmissibility(*c.sleeper, w));
+    if (c.sleeper && c.discrete) sample_discrete_sleeper_field(c, i, w, b);
+    else if (c.sleeper) b.T2[i] = std::norm(sleeper_transmissibility(*c.sleeper, w));
     if (c.slab) {
       const WaveSum slab = slab_track_slab_waves(*c.slab, w);
       b.T2[i] = std::norm(slab.receptance(0.0) / continuous_waves(c.rail, w).receptance(0.0));
@@ -383,7 +412,7 @@ void append_band(InteractionSpectra& s, const signal::Band& band, BandSamples b,
   s.rail_v2.push_back(std::move(b.R2));
   s.beta_per_m.push_back(std::move(beta));
   s.sleeper_T2.push_back(std::move(b.T2));
-  if (c.slab || c.discrete_slab) s.sleeper_beta_per_m.push_back(std::move(b.bs));
+  if (c.slab || c.discrete_slab || (c.sleeper && c.discrete)) s.sleeper_beta_per_m.push_back(std::move(b.bs));
   s.decay_rate_dB_per_m.push_back(dr_used);
   s.decay_rate_wave_dB_per_m.push_back(dr_w);
   s.decay_rate_energy_dB_per_m.push_back(dr_e);
