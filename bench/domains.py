@@ -8,7 +8,7 @@ once, on the same roughness spectrum. Per third-octave band (energy mean over th
 minus frequency in dB: the contact force and the rail velocity at the contact (wheel 1), the sound
 power of the rail, the sleepers/slab and the wheels, and L_Aeq at the first receiver.
 
-    /usr/bin/python3 bench/domains.py [--seeds 6] [--out /tmp/domains] [--cases urban,flat,joint]
+    /usr/bin/python3 bench/domains.py [--seeds 6] [--out /tmp/domains] [--cases urban,flat,joint] [--lateral]
 
 Writes <out>/domains_bands.csv (one row per case and band) and <out>/domains_laeq.csv (one row per
 case) and prints both. The wheel-flat pass-by case has the wheel-flat case's track and vehicle.
@@ -61,7 +61,7 @@ def db(x):
     return 10 * math.log10(x) if x > 0 else float("-inf")
 
 
-COMPONENTS = ["LW_rail_dB", "LW_sleepers_dB", "LW_wheels_dB", "LW_total_dB"]
+COMPONENTS = ["LW_rail_dB", "LW_sleepers_dB", "LW_wheels_dB", "LW_rail_lateral_dB", "LW_wheels_axial_dB", "LW_total_dB"]
 
 
 def time_domain(case, sets, seeds, out):
@@ -103,20 +103,22 @@ def main():
     p.add_argument("--seeds", type=int, default=6)
     p.add_argument("--out", default="/tmp/domains")
     p.add_argument("--cases", default=",".join(CASES))
+    p.add_argument("--lateral", action="store_true",
+                   help="the time domain with track.lateral = true (its default is vertical only)")
     a = p.parse_args()
     os.makedirs(a.out, exist_ok=True)
     band_rows, laeq_rows = [], []
     for name in a.cases.split(","):
         case, sets = CASES[name]
         out = os.path.join(a.out, name)
-        t, Lt = time_domain(case, sets, a.seeds, out)
+        t, Lt = time_domain(case, sets + (["--set", "track.lateral=true"] if a.lateral else []), a.seeds, out)
         f, Lf = frequency_domain(case, sets, out)
-        laeq_rows.append({"case": name, "seeds": a.seeds, "LAeq_time_dB": f"{Lt:.2f}", "LAeq_frequency_dB": f"{Lf:.2f}",
+        laeq_rows.append({"case": name, "time_domain_lateral": a.lateral, "seeds": a.seeds, "LAeq_time_dB": f"{Lt:.2f}", "LAeq_frequency_dB": f"{Lf:.2f}",
                           "difference_dB": f"{Lt - Lf:.2f}"})
         for band in f:
             if band not in t or float(band) < 50:
                 continue
-            r = {"case": name, "band_nominal_Hz": band}
+            r = {"case": name, "time_domain_lateral": a.lateral, "band_nominal_Hz": band}
             for key, label in [("F", "contact_force"), ("v", "rail_velocity_at_contact")] + [(c, c[:-3]) for c in COMPONENTS]:
                 x, y = t[band].get(key, 0), f[band].get(key, 0)
                 r[f"{label}_time_minus_frequency_dB"] = f"{db(x) - db(y):.2f}" if x > 0 and y > 0 else "nan"

@@ -61,6 +61,16 @@ std::vector<an::Mat2> lateral_rail_point_receptances(const LateralCoupling& c, d
   return an::lateral_torsional_discrete_point_receptances(c.rail, supports_around(c, *lo, *hi), {c.support}, w, xF);
 }
 
+std::vector<std::vector<an::Mat2>> lateral_rail_responses(const LateralCoupling& c, double w,
+                                                          const std::vector<double>& xF,
+                                                          const std::vector<std::vector<double>>& xr) {
+  if (!c.discrete) throw_input_error("track.lateral", "continuous", "lateral_rail_responses needs discrete supports");
+  double lo = *std::min_element(xF.begin(), xF.end()), hi = *std::max_element(xF.begin(), xF.end());
+  for (const auto& v : xr)
+    for (double x : v) lo = std::min(lo, x), hi = std::max(hi, x);
+  return an::lateral_torsional_discrete_responses(c.rail, supports_around(c, lo, hi), {c.support}, w, xF, xr);
+}
+
 std::vector<cplx> lateral_head_transfer(const LateralCoupling& c, double w, double xF,
                                         const std::vector<double>& xr) {
   const double h = c.contact_height_m;

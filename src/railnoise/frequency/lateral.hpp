@@ -33,6 +33,10 @@ struct LateralCoupling {
 // at x_response_m.
 track::analytic::Mat2 lateral_rail_receptance(const LateralCoupling& c, double omega, double x_force_m,
                                               double x_response_m);
+// Discrete supports: the receptances at x_r[l] for a load at x_F[l], every load (one factorisation).
+std::vector<std::vector<track::analytic::Mat2>> lateral_rail_responses(const LateralCoupling& c, double omega,
+                                                                       const std::vector<double>& x_force_m,
+                                                                       const std::vector<std::vector<double>>& x_r);
 // The point receptances at several load positions (discrete: one factorisation for all).
 std::vector<track::analytic::Mat2> lateral_rail_point_receptances(const LateralCoupling& c, double omega,
                                                                   const std::vector<double>& x_force_m);

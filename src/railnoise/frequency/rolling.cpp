@@ -106,6 +106,7 @@ struct BandSamples {
   std::vector<double> f, F2, W2, R2, bw, be, T2, bs;  // bs: slab field decay (slab track)
   std::vector<double> A2;  // band mean of w^2 |transfer receptance|^2 at each grid point
   std::vector<double> Y2, X2, bwy, bey;  // lateral: rail head, wheel axial, decays (wave, energy)
+  std::vector<double> Yf, bfy;  // lateral, discrete: the forced field's amplitude^2 and decay (empty: none)
   std::vector<double> A2y;  // lateral EN 15461 transfer (lateral head force -> lateral head)
 };
 
@@ -242,25 +243,75 @@ void sample_discrete_sleeper_field(const InteractionSetup& c, int i, double w, B
   b.T2[i] = S0 * beta * L / P;
 }
 
+// The lateral-torsional rail's receptances for every load position: at the load (point 0) and, on
+// discrete supports, along the rail (x_F + k L/2, |k| <= 60) for its forced field.
+struct LateralResponses {
+  std::vector<std::vector<track::analytic::Mat2>> G;  // [load][point]
+  std::vector<std::vector<double>> x;                  // [load][point]
+};
+LateralResponses lateral_responses(const InteractionSetup& c, double w) {
+  LateralResponses out;
+  if (!c.lateral->discrete) {
+    for (const auto& g : lateral_rail_point_receptances(*c.lateral, w, c.load_x)) out.G.push_back({g});
+    return out;
+  }
+  const double L = c.lateral->sleeper_spacing_m;
+  for (double xF : c.load_x) {
+    std::vector<double> x = {xF};
+    for (int k = -60; k <= 60; ++k) x.push_back(xF + 0.5 * k * L);
+    out.x.push_back(std::move(x));
+  }
+  LateralCoupling near = *c.lateral;
+  near.supports_each_side = 20;  // beyond the +-30 bays of the field points
+  out.G = lateral_rail_responses(near, w, c.load_x, out.x);
+  return out;
+}
+
+// The rail head's lateral field of the coupled forces, not the contact velocity times a decay: the
+// wheel holds the head nearly still at the contact while the waves of the torque e F_z travel on
+// (the contact is near a node of the field). Sums of |v_y|^2 dx and |v_y|^2 |x - x_F| dx over the
+// field points; the field is then A^2 e^{-2 beta |x|}, beta = S0/(2 S1), A^2 = S0 beta (as the
+// sleepers'). v_y(x) = i w [1, h] G(x) (F_y, e F_z + h F_y)^T.
+struct LateralFieldSums {
+  double S0 = 0.0, S1 = 0.0;
+};
+void add_lateral_field_sums(const LateralCoupling& lat, const LateralResponses& resp, std::size_t l,
+                            const CoupledContactResponse& r, double w, LateralFieldSums& sums) {
+  if (resp.x.empty()) return;
+  const double h = lat.contact_height_m, dx = 0.5 * lat.sleeper_spacing_m;
+  const cplx Q = r.force[1], T = lat.contact_offset_m * r.force[0] + h * r.force[1];
+  for (std::size_t p = 1; p < resp.x[l].size(); ++p) {
+    const auto& g = resp.G[l][p];
+    const double v2 = w * w * std::norm(g.vv * Q + g.vp * T + h * (g.pv * Q + g.pp * T)) * dx;
+    sums.S0 += v2;
+    sums.S1 += v2 * std::abs(resp.x[l][p] - resp.x[l][0]);
+  }
+}
+
 // Frequency i of a discrete-support rail: contact response averaged over the load positions.
 void sample_discrete(const InteractionSetup& c, int i, double w, cplx aW, BandSamples& b) {
   const auto& d = std::get<DiscreteTrack>(c.rail);
   const std::vector<cplx> slab_points =
       c.discrete_slab ? sample_discrete_slab_field(c, i, w, b) : std::vector<cplx>{};
-  const std::vector<track::analytic::Mat2> lateral_points =
-      c.lateral ? lateral_rail_point_receptances(*c.lateral, w, c.load_x) : std::vector<track::analytic::Mat2>{};
+  const LateralResponses lateral = c.lateral ? lateral_responses(c, w) : LateralResponses{};
+  LateralFieldSums sums;
   for (std::size_t l = 0; l < c.load_x.size(); ++l) {
     const double xF = c.load_x[l];
     const cplx aR = c.discrete_slab ? slab_points[l] : discrete_point_receptance(d, w, xF);
     if (c.lateral) {
-      const auto r = coupled_contact_response(aW, c.wheel.unsprung_mass_kg, aR, lateral_points[l], c.aC, *c.lateral, w);
+      const auto r = coupled_contact_response(aW, c.wheel.unsprung_mass_kg, aR, lateral.G[l][0], c.aC, *c.lateral, w);
       add_coupled(r, c.inv_nl, i, b);
+      add_lateral_field_sums(*c.lateral, lateral, l, r, w, sums);
       continue;
     }
     const ContactResponse r = contact_response(aW, aR, c.aC, w);
     b.F2[i] += std::norm(r.force_per_roughness) * c.inv_nl;
     b.W2[i] += std::norm(r.wheel_velocity) * c.inv_nl;
     b.R2[i] += std::norm(r.rail_velocity) * c.inv_nl;
+  }
+  if (!b.Yf.empty() && sums.S1 > 0.0) {
+    b.bfy[i] = sums.S0 / (2.0 * sums.S1);
+    b.Yf[i] = sums.S0 * b.bfy[i] * c.inv_nl;
   }
   const std::vector<cplx> a = discrete_transfer_receptances(d, w, c.x0, c.x_resp);
   for (std::size_t n = 0; n < a.size(); ++n) b.A2[n] += w * w * std::norm(a[n]) * c.inv_np;
@@ -323,6 +374,7 @@ BandSamples sample_band(const InteractionSetup& c, const signal::Band& band) {
   b.bs.assign(np, kNaN);
   b.A2.assign(c.xg.size(), 0.0);
   b.Y2.assign(np, 0.0);
+  if (c.lateral && c.lateral->discrete && c.discrete) b.Yf.assign(np, 0.0), b.bfy.assign(np, kNaN);
   b.X2.assign(np, 0.0);
   b.bwy.assign(np, kNaN);
   b.bey.assign(np, kNaN);
@@ -380,7 +432,13 @@ void append_lateral_band(InteractionSpectra& s, const signal::Band& band, const 
       input_error("track.loss_factor", band.label,
                   "the lateral rail vibration does not decay in this band (a lossless track): give the "
                   "rail or the lateral pads a loss factor or damping");
-  s.rail_lateral_v2.push_back(b.Y2);
+  if (!b.Yf.empty()) {
+    beta = b.bfy;  // the field of the coupled forces (discrete supports)
+    s.rail_lateral_v2.push_back(b.Yf);
+  } else {
+    s.rail_lateral_v2.push_back(b.Y2);
+  }
+  s.rail_lateral_contact_v2.push_back(b.Y2);
   s.wheel_axial_v2.push_back(b.X2);
   s.beta_lateral_per_m.push_back(std::move(beta));
   s.decay_rate_lateral_dB_per_m.push_back(dr);
@@ -528,7 +586,7 @@ void add_lateral_field(const InteractionSpectra& s, std::span<const double> r2, 
     const double w = r2[b] / static_cast<double>(np);
     for (std::size_t i = 0; i < np; ++i) {
       const double v0 = w * s.rail_lateral_v2[b][i];
-      out.rail_lateral_contact_ms[b] += v0;
+      out.rail_lateral_contact_ms[b] += w * s.rail_lateral_contact_v2[b][i];
       axial[b] += w * s.wheel_axial_v2[b][i];
       for (std::size_t j = 0; j < layout.rail_x_m.size(); ++j)
         out.rail_lateral_ms[j][b] += v0 * factor(s.beta_lateral_per_m[b][i], layout.rail_x_m[j]);

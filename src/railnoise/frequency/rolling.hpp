@@ -63,7 +63,10 @@ struct InteractionSpectra {
   bool has_sleepers = false;
   // Lateral motion (options.lateral): [band][point] like the vertical arrays; empty without it.
   bool has_lateral = false;
-  std::vector<std::vector<double>> rail_lateral_v2;   // |v_R,y(head at the contact)/r|^2
+  // The lateral field's amplitude^2 (per unit roughness): discrete supports, the coupled forces'
+  // field A^2 of A^2 e^{-2 beta |x|} (the contact is near a node of it); continuous, the contact's.
+  std::vector<std::vector<double>> rail_lateral_v2;
+  std::vector<std::vector<double>> rail_lateral_contact_v2;  // |v_R,y(head at the contact)/r|^2
   std::vector<std::vector<double>> wheel_axial_v2;    // |v_W,y/r|^2
   std::vector<std::vector<double>> beta_lateral_per_m;
   std::vector<double> decay_rate_lateral_dB_per_m;    // per band, the one used for the lateral field

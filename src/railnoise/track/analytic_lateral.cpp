@@ -275,6 +275,17 @@ std::vector<Mat2> lateral_torsional_discrete_receptance(
   return out;
 }
 
+std::vector<std::vector<Mat2>> lateral_torsional_discrete_responses(
+    const LateralBeamProperties& b, const std::vector<double>& xs,
+    const std::vector<LateralSupportProperties>& supports, double omega, const std::vector<double>& xF,
+    const std::vector<std::vector<double>>& x_r) {
+  LateralDiscreteSolve s = solve_lateral_discrete(b, xs, supports, omega, xF);
+  std::vector<std::vector<Mat2>> out(xF.size());
+  for (std::size_t l = 0; l < xF.size(); ++l)
+    for (double x : x_r.at(l)) out[l].push_back(s.response(x, l));
+  return out;
+}
+
 std::vector<Mat2> lateral_torsional_discrete_point_receptances(
     const LateralBeamProperties& b, const std::vector<double>& xs,
     const std::vector<LateralSupportProperties>& supports, double omega, const std::vector<double>& xF) {

@@ -82,6 +82,11 @@ std::vector<Mat2> lateral_torsional_discrete_receptance(
     const LateralBeamProperties& b, const std::vector<double>& support_x_m,
     const std::vector<LateralSupportProperties>& supports, double omega, double x_force_m,
     const std::vector<double>& x_response_m);
+// The receptance matrices at the points x_r[l] for a load at x_F[l], every load (one factorisation).
+std::vector<std::vector<Mat2>> lateral_torsional_discrete_responses(
+    const LateralBeamProperties& b, const std::vector<double>& support_x_m,
+    const std::vector<LateralSupportProperties>& supports, double omega, const std::vector<double>& x_force_m,
+    const std::vector<std::vector<double>>& x_response_m);
 // The point receptance matrices at several load positions x_F (one factorisation for all).
 std::vector<Mat2> lateral_torsional_discrete_point_receptances(
     const LateralBeamProperties& b, const std::vector<double>& support_x_m,
