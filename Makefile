@@ -29,7 +29,9 @@ test: build
 # there. Left out: the memory estimate against the measured peak (the sanitizers' shadow memory
 # inflates the peak), the regression figures (compared to 1e-9 for the default build's floating
 # point, which -O1 without -march=native does not reproduce), the two slowest studies (3 and
-# 2 minutes under the sanitizers), the 80-point Monte-Carlo sweep (its 16 and 64 seeds), the bundled
+# 2 minutes under the sanitizers) and the two seed-averaged time-vs-frequency checks of issue 10
+# (slab, lateral rail: minutes under the sanitizers; the same code runs in the single-seed
+# TimeVsFrequency test there), the 80-point Monte-Carlo sweep (its 16 and 64 seeds), the bundled
 # number-of-flats study and the
 # sweep over real MPI ranks (OpenMPI's own allocations at exit are reported as leaks by LSan), and
 # the browser test of report.html (it checks the pages in Chromium; the report's C++ is covered by
@@ -37,7 +39,7 @@ test: build
 # templates that the sanitizer build's own instantiations interpose; those allocate with Eigen's
 # hand-aligned malloc while gmsh frees with free() (ASan: bad-free inside gmsh). They run in make test.
 SANITIZE_DIR ?= build-sanitize
-SANITIZE_EXCLUDE ?= TheMemoryEstimateBoundsThePeak|PipelineRegression|BandsAgreeWithin1dBAveragedOverSeeds|TendsToContinuousEBForCloseSoftSupports|MpiRanksGiveTheSerialTable|MonteCarloMeanOf16Seeds|NumberOfFlatsStudy|report.browser|Waveguide
+SANITIZE_EXCLUDE ?= TheMemoryEstimateBoundsThePeak|PipelineRegression|BandsAgreeWithin1dBAveragedOverSeeds|SlabTrackAgreesAveragedOverSeeds|LateralRailAgreesOnBallastedTrack|TendsToContinuousEBForCloseSoftSupports|MpiRanksGiveTheSerialTable|MonteCarloMeanOf16Seeds|NumberOfFlatsStudy|report.browser|Waveguide
 sanitize: deps
 	@cmake -S . -B $(SANITIZE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
 	  -DRAILNOISE_SANITIZE=ON -DRAILNOISE_BUILD_BENCH=OFF -DRAILNOISE_NATIVE=OFF >/dev/null

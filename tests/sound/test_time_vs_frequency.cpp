@@ -56,9 +56,8 @@ TEST(TimeVsFrequency, RollingNoiseAgrees) {
   }
   EXPECT_GE(compared, 10);
 
-  // Issue 10: the time domain runs vertical only unless track.lateral is given (its lateral rail
-  // is not yet validated against the frequency domain, docs/validation.md); the frequency domain
-  // couples the lateral rail by default.
+  // Issue 10: the time domain runs vertical only unless track.lateral is given (cost, and the
+  // joint's lateral model: docs/validation.md); the frequency domain couples the lateral rail.
   EXPECT_TRUE(st.power_rail_lateral_W.empty() ||
               std::all_of(st.power_rail_lateral_W.begin(), st.power_rail_lateral_W.end(), [](double w) { return w == 0.0; }));
   EXPECT_FALSE(pt.resolved.track.lateral);
@@ -161,4 +160,40 @@ TEST(TimeVsFrequency, SlabTrackAgreesAveragedOverSeeds) {
     ++compared;
   }
   EXPECT_GE(compared, 13);
+}
+
+// Issue 10, item 2: the lateral-torsional rail in both domains. The wheel-flat case's ballasted track
+// (flat removed, FRA 5 + Sato), 6 m at 150 km/h, the time domain with track.lateral = true over 2
+// seeds against the frequency domain (whose lateral field comes from the coupled forces through the
+// discrete receptances): the rail's lateral sound power per band 315 Hz - 2 kHz within 3 dB (8 seeds
+// give 1.3 dB: bench/domains.py --lateral, docs/validation.md).
+TEST(TimeVsFrequency, LateralRailAgreesOnBallastedTrack) {
+  const std::string file = RAILNOISE_SOURCE_DIR "/cases/wheel_flat_150kmh.toml";
+  const std::vector<std::string> base = {"vehicle.flats=[]", "track.irregularity=\"fra5\"", "track.roughness=\"sato\"",
+                                         "run.travel_distance=\"6 m\"", "run.start_position=\"-3 m\"",
+                                         "sound.compare_without_flats=false", "sound.passby_model=false"};
+  const int seeds = 2;
+  std::map<int, double> time_W;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    auto sets = base;
+    sets.push_back("track.lateral=true");
+    sets.push_back("track.roughness_seed=" + std::to_string(seed));
+    const auto pr = pipeline::build(config::read_case_file(file, sets));
+    const auto s = pipeline::sound(pr, dynamics::simulate(pr.interaction, pr.settings));
+    ASSERT_EQ(s.power_rail_lateral_W.size(), s.bands.size());
+    for (std::size_t b = 0; b < s.bands.size(); ++b) time_W[s.bands.bands[b].index] += s.power_rail_lateral_W[b] / seeds;
+  }
+  auto sf = base;
+  sf.push_back("run.domain=\"frequency\"");
+  const auto pf = pipeline::build(config::read_case_file(file, sf));
+  const auto fs = pipeline::sound(pf, frequency::vibration_field(pipeline::case_vibration(pf, pipeline::case_spectra(pf))));
+  int compared = 0;
+  for (std::size_t q = 0; q < fs.bands.size(); ++q) {
+    const double f = fs.bands.bands[q].centre;
+    const auto it = time_W.find(fs.bands.bands[q].index);
+    if (f < 300 || f > 2100 || it == time_W.end()) continue;
+    EXPECT_NEAR(10 * std::log10(it->second), 10 * std::log10(fs.power_rail_lateral_W[q]), 3.0) << f << " Hz";
+    ++compared;
+  }
+  EXPECT_GE(compared, 9);
 }

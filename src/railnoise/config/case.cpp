@@ -233,7 +233,8 @@ void visit(FieldVisitor& v, TrackOptions& o) {
             "lateral bending and torsion of the rail, coupled to the vertical motion at the contact "
             "(docs/models.md §13): the analytic rail in the frequency domain, the FE lateral-torsional "
             "rail in the time domain. Not given: true in the frequency domain, false in the time domain (its "
-            "lateral rail is not yet validated against the frequency domain: docs/validation.md; "
+            "lateral rail agrees with the frequency domain's on rolling noise but costs about 3.4 times the run "
+            "time, and at a joint the rail ends are free laterally, not validated: docs/validation.md; "
             "case.resolved.toml says so)");
 }
 

@@ -227,15 +227,16 @@ std::string resolve_spectrum_window(Case& c) {
 }
 
 // track.lateral not given: the frequency domain couples the lateral-torsional rail, the time domain
-// runs vertical only. Its lateral rail passes the FE checks but not yet the comparison with the
-// frequency domain (docs/validation.md, "Time-domain lateral rail"), so it is on only when asked
-// for. Returns the note for case.resolved.toml ("" when the user chose).
+// runs vertical only. Its lateral rail agrees with the frequency domain's on rolling noise
+// (docs/validation.md), but it costs about 3.4 times the run time and at a joint its rail ends are
+// free laterally (no lateral fishplate), which is not validated; so it is on only when asked for.
+// Returns the note for case.resolved.toml ("" when the user chose).
 std::string resolve_time_domain_lateral(Case& c) {
   if (c.run.domain == "frequency" || !c.locate("track.lateral").text.empty() || !c.track.lateral) return {};
   c.track.lateral = false;
   return "track.lateral not given: false in the time domain (vertical motion only; the time-domain lateral-torsional "
-         "rail is not yet validated against the frequency domain, docs/validation.md); set track.lateral = true to "
-         "include it";
+         "rail costs about 3.4 times the run time, and at a joint its rail ends are free laterally, which is not "
+         "validated: docs/validation.md); set track.lateral = true to include it";
 }
 
 Model build_located(const Case& input, const std::function<void(double)>& geometry_progress) {
