@@ -196,7 +196,7 @@ TEST(ContinuousRail, TimoshenkoOnFoundationSatisfiesItsEquations) {
 }
 
 TEST(DiscreteRail, ApproachesTheContinuousTimoshenkoRailAtLowFrequency) {
-  DiscreteTrack d{uic60(), two_layer(), 0.6, 40, LoadPosition::span_averaged, 5};
+  DiscreteTrack d{uic60(), two_layer(), 0.6, 40, LoadPosition::span_averaged, 5, {}};
   ContinuousTrack c{uic60(), two_layer(), 0.6, RailBeam::timoshenko};
   for (double f : {100.0, 150.0, 200.0}) {
     cplx mean = 0.0;
@@ -218,7 +218,7 @@ TEST(DiscreteRail, ApproachesTheContinuousTimoshenkoRailAtLowFrequency) {
 // track of Heckl's method, which this model reduces to exactly when g_s -> 0.
 namespace {
 DiscreteTrack discrete_slab(double scale) {
-  DiscreteTrack d{uic60(), one_layer(60e6, 0.0), 0.6, 40, LoadPosition::span_averaged, 5};
+  DiscreteTrack d{uic60(), one_layer(60e6, 0.0), 0.6, 40, LoadPosition::span_averaged, 5, {}};
   d.support.pad_damping_N_s_per_m = 15e3;
   SlabFoundation f;
   f.slab.youngs_modulus_Pa = 34.5e9 * scale;
@@ -235,7 +235,7 @@ DiscreteTrack discrete_slab(double scale) {
 }  // namespace
 
 TEST(DiscreteSlabTrack, ImmovableSlabGivesTheRailOnPadsOnARigidBase) {
-  DiscreteTrack rigid{uic60(), one_layer(60e6, 0.0), 0.6, 40, LoadPosition::span_averaged, 5};
+  DiscreteTrack rigid{uic60(), one_layer(60e6, 0.0), 0.6, 40, LoadPosition::span_averaged, 5, {}};
   rigid.support.pad_damping_N_s_per_m = 15e3;
   const DiscreteTrack slab = discrete_slab(1e12);
   for (double f : {50.0, 300.0, 1070.0, 3000.0})
@@ -258,7 +258,7 @@ TEST(DiscreteSlabTrack, TheLayerCarriesTheLoadAtLowFrequency) {
     EXPECT_NEAR(std::abs(sum) * d.slab->layer_stiffness_N_per_m2, 1.0, 0.01);
     EXPECT_GT(std::abs(f.rail_under_load), std::abs(f.slab_under_load));
   }
-  const DiscreteTrack ballasted{uic60(), two_layer(), 0.6, 40, LoadPosition::mid_span, 5};
+  const DiscreteTrack ballasted{uic60(), two_layer(), 0.6, 40, LoadPosition::mid_span, 5, {}};
   EXPECT_THROW(discrete_slab_fields(ballasted, omega(100.0), {0.0}), railnoise::InputError);
 }
 
@@ -356,6 +356,6 @@ TEST(RailModels, InputErrors) {
   SlabTrack s = reference_slab();
   s.slab_mass_per_m_kg = 0;
   EXPECT_THROW(slab_track_waves(s, 100.0), railnoise::InputError);
-  DiscreteTrack d{uic60(), two_layer(), 0.6, 0, LoadPosition::mid_span, 5};
+  DiscreteTrack d{uic60(), two_layer(), 0.6, 0, LoadPosition::mid_span, 5, {}};
   EXPECT_THROW(discrete_point_receptance(d, 100.0, 0.3), railnoise::InputError);
 }

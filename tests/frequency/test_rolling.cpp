@@ -269,7 +269,7 @@ TEST(Models, DiscreteAndSlabTracksThroughThePipeline) {
   const WheelModel wheel{600.0, {{360.0, 150.0, 0.002}}};
   InteractionOptions opt;
   opt.points_per_band = 2;
-  DiscreteTrack d{uic60(), two_layer(), 0.6, 30, LoadPosition::span_averaged, 3};
+  DiscreteTrack d{uic60(), two_layer(), 0.6, 30, LoadPosition::span_averaged, 3, {}};
   const auto t0 = std::chrono::steady_clock::now();
   const InteractionSpectra sd = interaction_spectra(wheel, hertz_stiffness_50kN(), d, bands, opt);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -375,7 +375,7 @@ TEST(Models, SampledTrackWithTheBeamsReceptancesReproducesTheBeam) {
   const WheelModel wheel{600.0, {{360.0, 150.0, 0.002}}};
   InteractionOptions opt;
   opt.points_per_band = 2;
-  const DiscreteTrack d{uic60(), two_layer(), 0.6, 30, LoadPosition::span_averaged, 3};
+  const DiscreteTrack d{uic60(), two_layer(), 0.6, 30, LoadPosition::span_averaged, 3, {}};
   SampledTrack st;
   st.name = "beam_sampled", st.support = d.support, st.sleeper_spacing_m = 0.6, st.discrete = true;
   st.load_x_m = discrete_load_positions(d), st.grid_load_x_m = 0.3;
@@ -400,7 +400,13 @@ TEST(Models, SampledTrackWithTheBeamsReceptancesReproducesTheBeam) {
   for (std::size_t b = 0; b < bands.size(); ++b) {
     EXPECT_NEAR(sum(sampled.force2[b]) / sum(beam.force2[b]), 1.0, 1e-12);
     EXPECT_NEAR(sum(sampled.rail_v2[b]) / sum(beam.rail_v2[b]), 1.0, 1e-12);
-    EXPECT_NEAR(sum(sampled.sleeper_T2[b]) / sum(beam.sleeper_T2[b]), 1.0, 1e-12);
+    // The sleepers: the beam takes the rail at each support from its discrete solve (T u_r(x_n)); a
+    // sampled rail has no support displacements, so its sleepers follow the local pad-sleeper
+    // transmissibility |T|^2 of the rail under the load (docs/frequency.md §8).
+    for (std::size_t i = 0; i < sampled.sleeper_T2[b].size(); ++i) {
+      const double T2 = std::norm(sleeper_transmissibility(d.support, 2 * std::numbers::pi * sampled.frequency_Hz[b][i]));
+      EXPECT_NEAR(sampled.sleeper_T2[b][i] / T2, 1.0, 1e-12);
+    }
     EXPECT_NEAR(sampled.decay_rate_dB_per_m[b], beam.decay_rate_dB_per_m[b], 1e-9);
   }
   // The sampled rail holds no single wave: asking for one is refused by name.
